@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.21...3.25) # 3.21: PROJECT_IS_TOP_LEVEL
+project(polygrain VERSION 0.1.0
+        DESCRIPTION "2D discrete-element simulation of convex polygons and the micro-mechanics of their anisotropy"
+        LANGUAGES CXX)
+if(POLICY CMP0167) # CMake >= 3.30: use BoostConfig, not FindBoost
+  cmake_policy(SET CMP0167 NEW)
+endif()
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# Tests, examples and benchmarks exist only for polygrain's own developers: a project that pulls polygrain in
+# with add_subdirectory or FetchContent gets the library target and nothing else.
+option(POLYGRAIN_BUILD_TESTS "Build polygrain's tests" ${PROJECT_IS_TOP_LEVEL})
+option(POLYGRAIN_BUILD_EXAMPLES "Build polygrain's examples (one per figure of the paper)" ${PROJECT_IS_TOP_LEVEL})
+option(POLYGRAIN_BUILD_BENCHMARKS "Build polygrain's micro-benchmarks (Google Benchmark)" OFF)
+option(POLYGRAIN_INSTALL "Generate polygrain's install rules" ${PROJECT_IS_TOP_LEVEL})
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE) # Eigen3::Eigen
+find_package(Boost 1.74 REQUIRED)           # Boost::headers (Geometry is header-only)
+
+configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/polygrain/version.hpp @ONLY)
+
+add_library(polygrain INTERFACE)
+add_library(polygrain::polygrain ALIAS polygrain)
+target_include_directories(polygrain INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(polygrain INTERFACE cxx_std_17) # never warning flags on the exported target
+target_link_libraries(polygrain INTERFACE Eigen3::Eigen Boost::headers)
+
+if(PROJECT_IS_TOP_LEVEL)
+  include(cmake/polygrainWarnings.cmake)
+endif()
+
+if(POLYGRAIN_BUILD_TESTS)
+  include(CTest)
+  if(BUILD_TESTING)
+    add_subdirectory(tests)
+  endif()
+endif()
+if(POLYGRAIN_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(POLYGRAIN_BUILD_BENCHMARKS)
+  add_subdirectory(tests/bench)
+endif()
+
+if(POLYGRAIN_INSTALL)
+  set(POLYGRAIN_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/cmake/polygrain) # header-only: arch-independent share/
+  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(FILES ${PROJECT_BINARY_DIR}/include/polygrain/version.hpp
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/polygrain)
+  install(TARGETS polygrain EXPORT polygrainTargets)
+  install(EXPORT polygrainTargets NAMESPACE polygrain:: DESTINATION ${POLYGRAIN_CMAKE_DIR})
+  configure_package_config_file(cmake/polygrainConfig.cmake.in ${PROJECT_BINARY_DIR}/polygrainConfig.cmake
+                                INSTALL_DESTINATION ${POLYGRAIN_CMAKE_DIR})
+  write_basic_package_version_file(${PROJECT_BINARY_DIR}/polygrainConfigVersion.cmake
+                                   COMPATIBILITY SameMinorVersion # 0.x: a minor release may break the API
+                                   ARCH_INDEPENDENT)
+  install(FILES ${PROJECT_BINARY_DIR}/polygrainConfig.cmake ${PROJECT_BINARY_DIR}/polygrainConfigVersion.cmake
+          DESTINATION ${POLYGRAIN_CMAKE_DIR})
+  install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/polygrain)
+endif()

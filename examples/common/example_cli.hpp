@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: MIT
+// The command line shared by every figure example: --fidelity quick|paper, --seed N, --threads N, --out DIR.
+// Unknown options and bad values stop the program with a message naming them (exit code 2).
+#pragma once
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+namespace examples {
+
+struct example_options {
+  std::string fidelity = "quick";  ///< "quick" (minutes, the README's main job) or "paper"
+  unsigned long long seed = 1;
+  unsigned threads = 1;
+  std::filesystem::path out;  ///< output folder, created if missing
+  bool paper() const { return fidelity == "paper"; }
+};
+
+[[noreturn]] inline void usage_error(char const* program, std::string const& what) {
+  std::cerr << program << ": " << what << "\nusage: " << program
+            << " [--fidelity quick|paper] [--seed N] [--threads N] [--out DIR]\n";
+  std::exit(2);
+}
+
+inline example_options parse_options(int argc, char** argv, std::string const& default_out) {
+  example_options o;
+  o.out = default_out;
+  for (int i = 1; i < argc; ++i) {
+    std::string const arg = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) usage_error(argv[0], "option " + arg + " needs a value");
+      return argv[++i];
+    };
+    auto number = [&](std::string const& v) -> unsigned long long {
+      try {
+        std::size_t used = 0;
+        unsigned long long const n = std::stoull(v, &used);
+        if (used != v.size() || v.empty() || v[0] == '-') throw std::invalid_argument(v);
+        return n;
+      } catch (std::exception const&) {
+        usage_error(argv[0], "option " + arg + " expects a non-negative integer, got '" + v + "'");
+      }
+    };
+    if (arg == "--fidelity") {
+      o.fidelity = next();
+      if (o.fidelity != "quick" && o.fidelity != "paper")
+        usage_error(argv[0], "--fidelity expects quick or paper, got '" + o.fidelity + "'");
+    } else if (arg == "--seed") {
+      o.seed = number(next());
+    } else if (arg == "--threads") {
+      o.threads = static_cast<unsigned>(number(next()));
+      if (o.threads == 0) usage_error(argv[0], "--threads expects at least 1");
+    } else if (arg == "--out") {
+      o.out = next();
+    } else if (arg == "--help" || arg == "-h") {
+      usage_error(argv[0], "help");
+    } else {
+      usage_error(argv[0], "unknown option '" + arg + "'");
+    }
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(o.out, ec);
+  if (ec) usage_error(argv[0], "cannot create output folder '" + o.out.string() + "': " + ec.message());
+  return o;
+}
+
+}  // namespace examples

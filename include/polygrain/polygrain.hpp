@@ -1,0 +1,20 @@
+// SPDX-License-Identifier: MIT
+// polygrain: two-dimensional discrete-element simulation of convex polygons and the micro-mechanical
+// analysis of their anisotropy (Alonso-Marroquín, Luding, Herrmann). Umbrella header: includes every public
+// header except the Boost.Geometry reference (polygrain/geometry/boost_geometry*.hpp), which is heavy and
+// used only as an oracle and for generation.
+#pragma once
+
+#include "polygrain/version.hpp"
+
+#include "polygrain/core/error.hpp"
+#include "polygrain/core/vec2.hpp"
+
+#include "polygrain/geometry/convex_clipper.hpp"
+#include "polygrain/geometry/convex_overlap.hpp"
+#include "polygrain/geometry/mass_properties.hpp"
+#include "polygrain/geometry/overlap.hpp"
+#include "polygrain/geometry/polygon.hpp"
+
+#include "polygrain/io/csv_writer.hpp"
+#include "polygrain/io/json_writer.hpp"

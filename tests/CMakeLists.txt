@@ -1,0 +1,15 @@
+# polygrain's test suite. Unit tests are discovered by file name (tests/unit/<module>/<header>_test.cpp), so
+# a new test file needs no edit here. Everything runs under ctest; see scripts/test.sh.
+find_package(Catch2 REQUIRED) # Debian 12: 2.13.10; Catch2 v3 elsewhere; both export Catch2::Catch2WithMain
+include(Catch)
+
+file(GLOB_RECURSE polygrain_unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
+add_executable(polygrain_tests ${polygrain_unit_sources})
+target_include_directories(polygrain_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(polygrain_tests PRIVATE polygrain::polygrain Catch2::Catch2WithMain)
+polygrain_set_warnings(polygrain_tests BOOST_OVERLAY) # the differential tests run bg::intersection
+catch_discover_tests(polygrain_tests)
+
+# Packaging: install into a stage folder, then build and run a consumer that finds it with find_package,
+# and a second consumer that pulls polygrain in with add_subdirectory.
+add_subdirectory(package)
