@@ -1,4 +1,45 @@
+# SPDX-License-Identifier: MIT
+# Packaging tests: install polygrain into a stage folder, build a consumer that finds it with find_package,
+# build a consumer that vendors it with add_subdirectory, and keep README.md's usage snippet equal to the
+# compiled consumer. The consumers are separate CMake projects, built through `ctest --build-and-test`.
 set(_stage ${PROJECT_BINARY_DIR}/package-stage)
+
 add_test(NAME package.install
-         COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${_stage})
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSTAGE=${_stage} -DCONFIG=$<CONFIG>
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install_stage.cmake)
 set_tests_properties(package.install PROPERTIES FIXTURES_SETUP polygrain_stage)
+
+# What the consumers must build with: the same compiler, generator, build type and language standard.
+set(_consumer_options -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER})
+foreach(_var IN ITEMS CMAKE_BUILD_TYPE CMAKE_CXX_STANDARD)
+  if(DEFINED ${_var} AND NOT "${${_var}}" STREQUAL "")
+    list(APPEND _consumer_options -D${_var}=${${_var}})
+  endif()
+endforeach()
+set(_build_and_test --build-generator ${CMAKE_GENERATOR} --build-makeprogram ${CMAKE_MAKE_PROGRAM}
+                    --build-noclean)
+if(CMAKE_GENERATOR_PLATFORM)
+  list(APPEND _build_and_test --build-generator-platform ${CMAKE_GENERATOR_PLATFORM})
+endif()
+
+add_test(NAME package.find_package
+         COMMAND ${CMAKE_CTEST_COMMAND}
+                 --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/find_package ${CMAKE_CURRENT_BINARY_DIR}/find_package
+                 ${_build_and_test} --build-config $<CONFIG>
+                 --build-options ${_consumer_options} -DCMAKE_PREFIX_PATH=${_stage}
+                                 -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF
+                 --test-command ${CMAKE_CTEST_COMMAND} --output-on-failure -C $<CONFIG>)
+set_tests_properties(package.find_package PROPERTIES FIXTURES_REQUIRED polygrain_stage)
+
+add_test(NAME package.add_subdirectory
+         COMMAND ${CMAKE_CTEST_COMMAND}
+                 --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/add_subdirectory
+                                  ${CMAKE_CURRENT_BINARY_DIR}/add_subdirectory
+                 ${_build_and_test} --build-config $<CONFIG>
+                 --build-options ${_consumer_options} -DPOLYGRAIN_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 --test-command ${CMAKE_CTEST_COMMAND} --output-on-failure -C $<CONFIG>)
+
+add_test(NAME package.readme_snippet
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DREADME=${PROJECT_SOURCE_DIR}/README.md
+                 -DREQUIRED=tests/package/find_package/main.cpp,tests/package/find_package/CMakeLists.txt
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_snippet.cmake)

@@ -147,8 +147,11 @@ std::optional<overlap<S>> convex_clipper::operator()(vec2<S> const* a_world, std
       poly.push_back(b[j]);
     }
   } else {
-    // 4. No crossing. a's vertices all strictly inside b: a ⊂ b. Otherwise test an interior point of each
-    // polygon (the vertex average), which also catches identical and edge-touching-inside polygons.
+    // 4. No crossing: either one polygon contains the other (their boundaries may touch) or the interiors are
+    // disjoint. All of a's vertices strictly inside b: a ⊂ b. All of b's strictly inside a: b ⊂ a. Otherwise
+    // the boundaries touch (identical polygons, one inside the other against its edge, or touching from
+    // outside): an interior point of either inside the other means containment, and the overlap is then the
+    // smaller of the two.
     auto strictly_inside = [](point_type const& p, detail::local_points<S> const& q) {
       std::size_t const n = q.size();
       for (std::size_t e = 0; e < n; ++e)
@@ -160,21 +163,31 @@ std::optional<overlap<S>> convex_clipper::operator()(vec2<S> const* a_world, std
       for (auto const& p : q) s += p;
       return point_type(s / S(q.size()));
     };
-    bool all_inside = true;
-    for (std::size_t k = 0; k < na; ++k) all_inside = all_inside && inside[k];
-    if (all_inside || strictly_inside(mean(a), b))
+    bool a_in_b = true, b_in_a = true;
+    for (std::size_t k = 0; k < na; ++k) a_in_b = a_in_b && inside[k];
+    for (std::size_t k = 0; k < nb && b_in_a && !a_in_b; ++k) b_in_a = strictly_inside(b[k], a);
+    if (a_in_b) {
       poly = a;
-    else if (strictly_inside(mean(b), a))
+    } else if (b_in_a) {
       poly = b;
-    else
+    } else if (strictly_inside(mean(a), b) || strictly_inside(mean(b), a)) {
+      S const area_a = detail::compute_area_moments(a.data(), na, false).area;
+      S const area_b = detail::compute_area_moments(b.data(), nb, false).area;
+      poly = area_a <= area_b ? a : b;
+    } else {
       return std::nullopt;
+    }
   }
 
   // 5. Moments of the overlap polygon and the contact line.
+  // Relative to a vertex of the overlap itself: for a sliver 1e-12 wide the shoelace terms are then 1e-12,
+  // not 1, and the centroid keeps its full relative accuracy.
+  point_type const pivot = poly[0];
+  for (auto& p : poly) p -= pivot;
   auto const m = detail::compute_area_moments(poly.data(), poly.size());
   if (!(m.area > 0)) return std::nullopt;
   o.area = m.area;
-  o.centroid = origin + m.centroid;
+  o.centroid = origin + (pivot + m.centroid);
   detail::assign_contact_line(o, m, S(min_line_fraction));
   for (auto& p : o.points) p += origin;
   return o;
