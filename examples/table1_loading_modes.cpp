@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: MIT
+// Table I of the paper: the principal modes of loading by stress direction θ, with the 135°/315° rows
+// corrected (errata 6 of the reproduction targets). Writes table1_loading_modes.csv and summary.json.
+#include <cstdio>
+#include <fstream>
+
+#include "common/example_cli.hpp"
+#include "polygrain/io/csv_writer.hpp"
+#include "polygrain/io/json_writer.hpp"
+#include "polygrain/protocol/loading_mode.hpp"
+#include "polygrain/protocol/stress_increment.hpp"
+
+namespace pp = polygrain::protocol;
+
+namespace {
+// The paper's Table I as printed, for the comparison in summary.json.
+char const* const paper_rows[8] = {"isotropic compression", "axial loading",       "pure shear",
+                                   "lateral loading",       "isotropic expansion", "axial stretching",
+                                   "pure shear",            "lateral stretching"};
+char const* sign(double v) { return v > 0 ? ">0" : (v < 0 ? "<0" : "=0"); }
+}  // namespace
+
+int main(int argc, char** argv) {
+  auto const opt = examples::parse_options(argc, argv, "out/table1_loading_modes");
+  double const magnitude = 1.0;  // kPa; the table is about signs, any |dσ| > 0 gives the same modes
+  polygrain::io::csv_writer csv((opt.out / "table1_loading_modes.csv").string(),
+                                {"theta_deg", "dp", "dq", "dsigma1", "dsigma3", "mode"});
+  std::ofstream js(opt.out / "summary.json");
+  polygrain::io::json_writer j(js);
+  j.begin_object().member("figure", "Table I").member("fidelity", opt.fidelity).member("magnitude_kPa", magnitude);
+  j.key("rows").begin_array();
+  std::printf("%6s  %-22s %-8s %-8s %-8s %-8s  %s\n", "theta", "mode", "dp", "dq", "dsigma1", "dsigma3",
+              "paper's row");
+  int swapped = 0;
+  for (int k = 0; k < 8; ++k) {
+    double const theta = 45.0 * k;
+    auto const s = pp::stress_increment<double>::from_direction(theta, magnitude);
+    char const* mode = pp::name(pp::principal_loading_mode(theta));
+    csv.row(theta, s.dp, s.dq, s.dsigma1, s.dsigma3, mode);
+    bool const same = std::string(mode).rfind(paper_rows[k], 0) == 0;
+    swapped += !same;
+    std::printf("%5.0f°  %-22s %-8s %-8s %-8s %-8s  %s%s\n", theta, mode, sign(s.dp), sign(s.dq), sign(s.dsigma1),
+                sign(s.dsigma3), paper_rows[k], same ? "" : "  (corrected: errata 6)");
+    j.begin_object()
+        .member("theta_deg", theta)
+        .member("mode", mode)
+        .member("dp", s.dp)
+        .member("dq", s.dq)
+        .member("dsigma1", s.dsigma1)
+        .member("dsigma3", s.dsigma3)
+        .member("paper_mode", paper_rows[k])
+        .member("status", same ? "MATCH" : "CORRECTED")
+        .end_object();
+  }
+  j.end_array();
+  j.member("rows_differing_from_paper", swapped)
+      .member("note", "the paper's 135° and 315° rows are swapped: 135° gives dσ1 = 0, dσ3 < 0 (lateral stretching)")
+      .end_object();
+  js << '\n';
+  return swapped == 2 ? 0 : 1;  // exactly the two erratum rows differ
+}
