@@ -30,8 +30,8 @@ target_include_directories(polygrain INTERFACE
 target_compile_features(polygrain INTERFACE cxx_std_17) # never warning flags on the exported target
 target_link_libraries(polygrain INTERFACE Eigen3::Eigen Boost::headers)
 
-if(PROJECT_IS_TOP_LEVEL)
-  include(cmake/polygrainWarnings.cmake)
+if(POLYGRAIN_BUILD_TESTS OR POLYGRAIN_BUILD_EXAMPLES OR POLYGRAIN_BUILD_BENCHMARKS)
+  include(${PROJECT_SOURCE_DIR}/cmake/polygrainWarnings.cmake)
 endif()
 
 if(POLYGRAIN_BUILD_TESTS)

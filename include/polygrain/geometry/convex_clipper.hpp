@@ -182,6 +182,7 @@ std::optional<overlap<S>> convex_clipper::operator()(vec2<S> const* a_world, std
   // 5. Moments of the overlap polygon and the contact line.
   // Relative to a vertex of the overlap itself: for a sliver 1e-12 wide the shoelace terms are then 1e-12,
   // not 1, and the centroid keeps its full relative accuracy.
+  if (poly.size() < 3) return std::nullopt;  // cannot happen for valid input; keeps the compiler's flow analysis happy
   point_type const pivot = poly[0];
   for (auto& p : poly) p -= pivot;
   auto const m = detail::compute_area_moments(poly.data(), poly.size());
