@@ -7,7 +7,9 @@
 
 #include "polygrain/version.hpp"
 
+#include "polygrain/core/body_store.hpp"
 #include "polygrain/core/error.hpp"
+#include "polygrain/core/random.hpp"
 #include "polygrain/core/vec2.hpp"
 
 #include "polygrain/geometry/convex_clipper.hpp"
@@ -15,6 +17,13 @@
 #include "polygrain/geometry/mass_properties.hpp"
 #include "polygrain/geometry/overlap.hpp"
 #include "polygrain/geometry/polygon.hpp"
+#include "polygrain/geometry/sample.hpp"
+#include "polygrain/geometry/sample_options.hpp"
+#include "polygrain/geometry/tessellation.hpp"
+#include "polygrain/geometry/voronoi_tessellation.hpp"
+
+#include "polygrain/protocol/loading_mode.hpp"
+#include "polygrain/protocol/stress_increment.hpp"
 
 #include "polygrain/io/csv_writer.hpp"
 #include "polygrain/io/json_writer.hpp"
