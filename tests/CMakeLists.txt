@@ -7,8 +7,12 @@ file(GLOB_RECURSE polygrain_unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURC
 add_executable(polygrain_tests ${polygrain_unit_sources})
 target_include_directories(polygrain_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(polygrain_tests PRIVATE polygrain::polygrain Catch2::Catch2WithMain)
-polygrain_set_warnings(polygrain_tests BOOST_OVERLAY) # the differential tests run bg::intersection
+polygrain_set_warnings(polygrain_tests)
 catch_discover_tests(polygrain_tests)
+
+# The Boost.Geometry oracle needs BOOST_GEOMETRY_NO_ROBUSTNESS, which changes Boost's inline templates: it gets
+# its own executable so that the macro cannot mix with other translation units (an ODR violation).
+add_subdirectory(unit/geometry/oracle)
 
 # Packaging: install into a stage folder, then build and run a consumer that finds it with find_package,
 # and a second consumer that pulls polygrain in with add_subdirectory.

@@ -1,0 +1,13 @@
+# polygrain's micro-benchmarks, built only with -DPOLYGRAIN_BUILD_BENCHMARKS=ON. Each prints a plain table:
+#   cmake --build <build> --target polygrain_bench_convex_overlap && <build>/tests/bench/polygrain_bench_convex_overlap
+# The convex-overlap benchmark is a hand-written timing loop (std::chrono), not Google Benchmark: it times the
+# strategies on the same pairs in one process and prints their ratio, which is the number that matters.
+
+add_executable(polygrain_bench_convex_overlap convex_overlap_bench.cpp)
+target_include_directories(polygrain_bench_convex_overlap PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..) # tests/support
+target_link_libraries(polygrain_bench_convex_overlap PRIVATE polygrain::polygrain)
+polygrain_set_warnings(polygrain_bench_convex_overlap BOOST_OVERLAY)
+# Boost 1.74's own area.hpp pulls in a deprecated Boost header, which prints a #pragma message per TU.
+target_compile_definitions(polygrain_bench_convex_overlap PRIVATE BOOST_ALLOW_DEPRECATED_HEADERS)
+# Timings of an unoptimised build mean nothing: use the Release flags whatever the build type.
+target_compile_options(polygrain_bench_convex_overlap PRIVATE "$<$<NOT:$<CONFIG:Release>>:-O3;-DNDEBUG>")
