@@ -17,3 +17,6 @@ add_subdirectory(unit/geometry/oracle)
 # Packaging: install into a stage folder, then build and run a consumer that finds it with find_package,
 # and a second consumer that pulls polygrain in with add_subdirectory.
 add_subdirectory(package)
+
+# Contract violations must fail to compile with the documented static_assert message.
+add_subdirectory(compile_fail)

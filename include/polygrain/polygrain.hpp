@@ -22,6 +22,22 @@
 #include "polygrain/geometry/tessellation.hpp"
 #include "polygrain/geometry/voronoi_tessellation.hpp"
 
+#include "polygrain/broadphase/brute_force.hpp"
+#include "polygrain/broadphase/cell_list.hpp"
+
+#include "polygrain/contact/composite_law.hpp"
+#include "polygrain/contact/contact_force.hpp"
+#include "polygrain/contact/contact_geometry.hpp"
+#include "polygrain/contact/contact_kinematics.hpp"
+#include "polygrain/contact/contact_law.hpp"
+#include "polygrain/contact/contact_table.hpp"
+#include "polygrain/contact/cundall_strack.hpp"
+#include "polygrain/contact/frictionless_law.hpp"
+#include "polygrain/contact/overlap_area_normal.hpp"
+#include "polygrain/contact/paper_law.hpp"
+#include "polygrain/contact/paper_law_parameters.hpp"
+#include "polygrain/contact/viscous_damping.hpp"
+
 #include "polygrain/protocol/loading_mode.hpp"
 #include "polygrain/protocol/stress_increment.hpp"
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "polygrain/core/error.hpp"
+#include "polygrain/detail/format.hpp"
 
 namespace polygrain::contact {
 
@@ -35,7 +36,10 @@ class contact_table {
   void update(std::vector<pair_key> const& keys) {
     for (std::size_t n = 1; n < keys.size(); ++n)
       if (!(keys[n - 1] < keys[n]))
-        throw invalid_argument("contact_table::update: keys must be sorted ascending and unique");
+        throw invalid_argument(polygrain::detail::concat(
+            "contact_table::update: keys must be sorted ascending and unique; keys[", n, "] = (", first_of(keys[n]),
+            ", ", second_of(keys[n]), ") follows keys[", n - 1, "] = (", first_of(keys[n - 1]), ", ",
+            second_of(keys[n - 1]), ")"));
     m_next_keys.assign(keys.begin(), keys.end());
     if constexpr (stores_history) {
       m_next_history.resize(keys.size());

@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: MIT
+// viscous_damping<S>: the paper's viscous contact forces γn·m·v_n (normal) and γt·m·v_t (tangential), with
+// m the effective mass of the pair (targets §1.4, errata 1), a contact-law part without history.
+#pragma once
+
+#include "polygrain/contact/contact_force.hpp"
+#include "polygrain/contact/contact_geometry.hpp"
+#include "polygrain/contact/contact_kinematics.hpp"
+#include "polygrain/contact/detail/validate.hpp"
+#include "polygrain/contact/empty_history.hpp"
+
+namespace polygrain::contact {
+
+/// Adds γn·m·v_n to fn and γt·m·v_t to ft (not to the elastic parts): the dashpots act while sticking and while
+/// sliding alike, since only the elastic tangential force is capped by Coulomb. γ are rates (1/s): the paper
+/// sets γn = 1/t_n, γt = 1/t_t. With v_n > 0 when approaching, the normal dashpot resists approach and, during
+/// separation, pulls (fn may then be briefly negative: the paper's linear dashpot is not clipped).
+template <class S = double>
+class viscous_damping {
+ public:
+  using scalar_type = S;
+  using history_type = empty_history;
+
+  /// Throws invalid_argument unless both rates are finite and ≥ 0.
+  viscous_damping(S gamma_n, S gamma_t)
+      : m_gamma_n(detail::require_nonnegative("viscous_damping", "gamma_n", gamma_n)),
+        m_gamma_t(detail::require_nonnegative("viscous_damping", "gamma_t", gamma_t)) {}
+
+  S gamma_n() const noexcept { return m_gamma_n; }
+  S gamma_t() const noexcept { return m_gamma_t; }
+
+  void contribute(contact_geometry<S> const&, contact_kinematics<S> const& k, history_type&, S,
+                  contact_force<S>& f) const noexcept {
+    f.fn += m_gamma_n * k.m_eff * k.vn;
+    f.ft += m_gamma_t * k.m_eff * k.vt;
+  }
+
+  template <class T>
+  viscous_damping<T> with_scalar() const {
+    return viscous_damping<T>(T(m_gamma_n), T(m_gamma_t));
+  }
+
+ private:
+  S m_gamma_n;
+  S m_gamma_t;
+};
+
+}  // namespace polygrain::contact
