@@ -38,6 +38,12 @@
 #include "polygrain/contact/paper_law_parameters.hpp"
 #include "polygrain/contact/viscous_damping.hpp"
 
+#include "polygrain/integrate/force_dependence.hpp"
+#include "polygrain/integrate/gear.hpp"
+#include "polygrain/integrate/integrator.hpp"
+#include "polygrain/integrate/symplectic_euler.hpp"
+#include "polygrain/integrate/velocity_verlet.hpp"
+
 #include "polygrain/protocol/loading_mode.hpp"
 #include "polygrain/protocol/stress_increment.hpp"
 

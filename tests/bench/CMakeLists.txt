@@ -11,3 +11,9 @@ polygrain_set_warnings(polygrain_bench_convex_overlap BOOST_OVERLAY)
 target_compile_definitions(polygrain_bench_convex_overlap PRIVATE BOOST_ALLOW_DEPRECATED_HEADERS)
 # Timings of an unoptimised build mean nothing: use the Release flags whatever the build type.
 target_compile_options(polygrain_bench_convex_overlap PRIVATE "$<$<NOT:$<CONFIG:Release>>:-O3;-DNDEBUG>")
+
+# Integrators: cost per body-step and the measured stability limits (docs/integrators.md). ~2.5 min; --quick 35 s.
+add_executable(polygrain_bench_integrators integrators_bench.cpp)
+target_link_libraries(polygrain_bench_integrators PRIVATE polygrain::polygrain)
+polygrain_set_warnings(polygrain_bench_integrators)
+target_compile_options(polygrain_bench_integrators PRIVATE "$<$<NOT:$<CONFIG:Release>>:-O3;-DNDEBUG>")

@@ -129,11 +129,14 @@ struct lattice {
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> u(-1, 1);
     bodies_t b;
+    polygrain::vec2<double> mean = polygrain::vec2<double>::Zero();
     for (int k = 0; k < nx * ny; ++k) {
       b.add({0, 0}, 0, 1.0, 1.0 / 6, 0);  // x holds the displacement from the lattice site
       b.v[k] = {u(rng), u(rng)};
       b.omega[k] = u(rng);
+      mean += b.v[k] / double(nx * ny);
     }
+    for (auto& v : b.v) v -= mean;  // no rigid drift: the zero-frequency mode would read as growth
     return b;
   }
   void forces(bodies_t& b) const {
@@ -187,8 +190,8 @@ void row(char const* name) {
   double const cost = ns_per_body_step<I>(10000);
   std::printf("%-26s %7.2f |", name, cost);
   for (double z : {0.0, 0.5, 3.54, 5.0})
-    std::printf(" %7.4f", first_instability([&](double s) { return oscillator_stable<I>(s, z, false, n_osc); }, 0.001,
-                                            4.0));
+    std::printf(" %7.4f",
+                first_instability([&](double s) { return oscillator_stable<I>(s, z, false, n_osc); }, 0.001, 4.0));
   std::printf(" | %7.4f |",
               first_instability([&](double s) { return oscillator_stable<I>(s, 0, true, n_osc); }, 0.001, 4.0));
   long const n_lat = g_quick ? 1000 : 5000;
