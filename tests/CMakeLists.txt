@@ -8,6 +8,8 @@ add_executable(polygrain_tests ${polygrain_unit_sources})
 target_include_directories(polygrain_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(polygrain_tests PRIVATE polygrain::polygrain Catch2::Catch2WithMain)
 polygrain_set_warnings(polygrain_tests)
+# The determinism hashes are stored per scalar type: no FMA contraction may change results between builds.
+target_compile_options(polygrain_tests PRIVATE -ffp-contract=off)
 catch_discover_tests(polygrain_tests)
 
 # The Boost.Geometry oracle needs BOOST_GEOMETRY_NO_ROBUSTNESS, which changes Boost's inline templates: it gets

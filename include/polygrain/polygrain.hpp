@@ -44,6 +44,15 @@
 #include "polygrain/integrate/symplectic_euler.hpp"
 #include "polygrain/integrate/velocity_verlet.hpp"
 
+#include "polygrain/boundary/none.hpp"
+#include "polygrain/engine/checkpoint.hpp"
+#include "polygrain/engine/contact_record.hpp"
+#include "polygrain/engine/scene.hpp"
+#include "polygrain/engine/simulation.hpp"
+#include "polygrain/engine/state_hash.hpp"
+#include "polygrain/engine/time_step_advisor.hpp"
+#include "polygrain/integrate/stability_limits.hpp"
+
 #include "polygrain/protocol/loading_mode.hpp"
 #include "polygrain/protocol/stress_increment.hpp"
 

@@ -25,7 +25,8 @@ class cell_list {
 
   /// `skin`: extra distance, in units of the largest bounding radius, kept in the Verlet list. Larger skins
   /// rebuild less often but filter more candidates per step; 0.3 suits quasi-static packings.
-  explicit cell_list(S skin = S(0.3)) : m_skin_factor(skin) {
+  cell_list() : cell_list(S(0.3)) {}
+  explicit cell_list(S skin) : m_skin_factor(skin) {
     if (!(skin >= 0) || !std::isfinite(skin))
       throw invalid_argument(polygrain::detail::concat("cell_list: skin must be finite and >= 0, got ", skin));
   }
@@ -78,10 +79,13 @@ class cell_list {
     m_skin = m_skin_factor * r_max;
     // A body moves at most skin/2 before the next rebuild, so two bodies come closer by at most one skin:
     // pairs within r_i + r_j + skin now contain every overlapping pair until then.
-    S const cell = std::max(2 * r_max + m_skin, std::numeric_limits<S>::min());
-    auto const cells_along = [&](S extent) {
-      return std::size_t(std::min<S>(std::floor(extent / cell) + 1, S(1 << 20)));
-    };
+    S cell = std::max(2 * r_max + m_skin, std::numeric_limits<S>::min());
+    // A sparse cloud (bodies flung apart) would need far more cells than bodies: grow the cells so that there
+    // are at most ~4 per body. Memory stays O(N); only the filtering gets coarser.
+    S const wx = hi.x() - lo.x(), wy = hi.y() - lo.y();
+    S const max_cells = S(4 * n + 16);
+    if ((wx / cell + 1) * (wy / cell + 1) > max_cells) cell = std::max(cell, std::sqrt(wx * wy / max_cells) + wx / max_cells + wy / max_cells);
+    auto const cells_along = [&](S extent) { return std::size_t(std::floor(extent / cell)) + 1; };
     std::size_t const nx = cells_along(hi.x() - lo.x()), ny = cells_along(hi.y() - lo.y());
     // Counting sort of bodies by cell: m_start[c] .. m_start[c+1] index m_sorted. Keeps body order inside a
     // cell, so the build is deterministic.

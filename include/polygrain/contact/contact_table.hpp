@@ -53,6 +53,19 @@ class contact_table {
     m_keys.swap(m_next_keys);
   }
 
+  /// Sets keys and histories as they were saved (checkpoint restore). `histories` is ignored for an empty
+  /// History; otherwise it must match `keys` in length.
+  void restore(std::vector<pair_key> keys, std::vector<History> histories) {
+    if constexpr (stores_history)
+      if (histories.size() != keys.size())
+        throw invalid_argument(polygrain::detail::concat("contact_table::restore: ", keys.size(), " keys but ",
+                                                         histories.size(), " histories"));
+    update(keys);  // validates the order
+    if constexpr (stores_history) m_history = std::move(histories);
+  }
+  /// The histories in key order (empty for an empty History).
+  std::vector<History> const& histories() const noexcept { return m_history; }
+
   std::size_t size() const noexcept { return m_keys.size(); }
   pair_key key(std::size_t c) const noexcept { return m_keys[c]; }
   std::vector<pair_key> const& keys() const noexcept { return m_keys; }

@@ -1,0 +1,437 @@
+// SPDX-License-Identifier: MIT
+// simulation<Law, Integrator, Boundary, BroadPhase, S>: one object owning all the state of a DEM run of
+// convex polygons: bodies (structure of arrays), shapes, the cached world vertices, the contact table with
+// the law's typed history, the integrator's auxiliary state and the policies. Copying it makes an
+// independent clone (the load–unload probes of the paper rely on this).
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <istream>
+#include <ostream>
+#include <string>
+#include <cstdint>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "polygrain/boundary/none.hpp"
+#include "polygrain/broadphase/cell_list.hpp"
+#include "polygrain/contact/contact_law.hpp"
+#include "polygrain/contact/contact_table.hpp"
+#include "polygrain/core/body_store.hpp"
+#include "polygrain/core/error.hpp"
+#include "polygrain/detail/format.hpp"
+#include "polygrain/engine/contact_record.hpp"
+#include "polygrain/engine/detail/binary_io.hpp"
+#include "polygrain/engine/detail/boundary_hooks.hpp"
+#include "polygrain/engine/scene.hpp"
+#include "polygrain/engine/time_step_advisor.hpp"
+#include "polygrain/geometry/convex_clipper.hpp"
+#include "polygrain/geometry/polygon.hpp"
+#include "polygrain/integrate/integrator.hpp"
+
+namespace polygrain::engine {
+
+/// A contiguous view of one body's world vertices (CCW).
+template <class S>
+struct vertex_span {
+  vec2<S> const* data;
+  std::size_t count;
+  vec2<S> const* begin() const noexcept { return data; }
+  vec2<S> const* end() const noexcept { return data + count; }
+  std::size_t size() const noexcept { return count; }
+  vec2<S> const& operator[](std::size_t k) const noexcept { return data[k]; }
+};
+
+template <class Law, class Integrator, class Boundary = boundary::none,
+          class BroadPhase = broadphase::cell_list<typename Law::scalar_type>, class S = typename Law::scalar_type,
+          class Overlap = geometry::convex_clipper>
+class simulation {
+  static_assert(contact::check_contact_law<Law>());
+  static_assert(integrate::check_integrator<Integrator>());
+  static_assert(std::is_same_v<typename Law::scalar_type, S>, "simulation: the law's scalar_type must be S");
+
+ public:
+  using scalar_type = S;
+  using law_type = Law;
+  using integrator_type = Integrator;
+  using boundary_type = Boundary;
+  using broadphase_type = BroadPhase;
+  using history_type = typename Law::history_type;
+  using point_type = vec2<S>;
+
+  simulation(scene<S> sc, Law law, Integrator integrator = {}, Boundary boundary = {}, BroadPhase broad_phase = {},
+             Overlap overlap = {})
+      : m_shapes(std::move(sc.shapes)),
+        m_bodies(std::move(sc.bodies)),
+        m_law(std::move(law)),
+        m_integrator(std::move(integrator)),
+        m_boundary(std::move(boundary)),
+        m_broad_phase(std::move(broad_phase)),
+        m_overlap(std::move(overlap)) {
+    for (std::size_t i = 0; i < m_bodies.size(); ++i)
+      if (m_bodies.shape[i] >= m_shapes.size())
+        throw invalid_argument(polygrain::detail::concat("simulation: body ", i, " uses shape ", m_bodies.shape[i],
+                                                         " but the scene has ", m_shapes.size(), " shapes"));
+    m_aux.resize(m_bodies.size());
+    m_radius.resize(m_bodies.size());
+    m_offset.resize(m_bodies.size() + 1);
+    m_offset[0] = 0;
+    for (std::size_t i = 0; i < m_bodies.size(); ++i) {
+      auto const& shape = m_shapes[m_bodies.shape[i]];
+      m_radius[i] = shape.radius();
+      m_offset[i + 1] = m_offset[i] + std::uint32_t(shape.size());
+    }
+    m_world.resize(m_offset.back());
+    update_world_vertices();
+  }
+
+  /// Advances the state by dt (> 0, finite). One force evaluation per step: contact histories are committed
+  /// exactly once.
+  void step(S dt) {
+    check_time_step(dt);
+    if (!m_initialized) initialize(dt);
+    m_integrator.predict(m_bodies, m_aux, dt);
+    if constexpr (detail::has_begin_step<Boundary, simulation>::value) m_boundary.begin_step(*this);
+    compute_forces(dt);
+    m_integrator.correct(m_bodies, m_aux, dt);
+    check_finite();
+    ++m_steps;
+    m_time += dt;
+  }
+
+  /// n steps of dt.
+  void run(S dt, std::size_t n) {
+    for (std::size_t k = 0; k < n; ++k) step(dt);
+  }
+
+  S time() const noexcept { return m_time; }
+  std::uint64_t step_count() const noexcept { return m_steps; }
+  std::size_t size() const noexcept { return m_bodies.size(); }
+
+  body_store<S> const& bodies() const noexcept { return m_bodies; }
+  /// Mutable access for drivers and set-up (prescribing velocities, fixing bodies). Changing positions by hand
+  /// between steps is allowed; call invalidate_broad_phase() after teleporting bodies far.
+  body_store<S>& bodies() noexcept { return m_bodies; }
+  std::vector<geometry::polygon<S>> const& shapes() const noexcept { return m_shapes; }
+  geometry::polygon<S> const& shape_of(std::size_t body) const noexcept { return m_shapes[m_bodies.shape[body]]; }
+
+  /// World vertices of a body at the state where the forces of the last step were evaluated.
+  vertex_span<S> world_vertices(std::size_t body) const noexcept {
+    return {m_world.data() + m_offset[body], std::size_t(m_offset[body + 1] - m_offset[body])};
+  }
+  std::vector<contact_record<S>> const& contacts() const noexcept { return m_contacts; }
+  contact::contact_table<history_type> const& contact_table() const noexcept { return m_table; }
+
+  Law const& law() const noexcept { return m_law; }
+  /// Changing the law's parameters mid-run is how the Calvetti (μ = ∞) probe of a clone works.
+  Law& law() noexcept { return m_law; }
+  Integrator const& integrator() const noexcept { return m_integrator; }
+  Boundary const& boundary() const noexcept { return m_boundary; }
+  Boundary& boundary() noexcept { return m_boundary; }
+  BroadPhase const& broad_phase() const noexcept { return m_broad_phase; }
+  void invalidate_broad_phase() noexcept {
+    if constexpr (has_invalidate<BroadPhase>::value) m_broad_phase.invalidate();
+  }
+
+  /// What step() does with a dt above the limit set by set_time_step_limit().
+  enum class time_step_check { error, warn };
+
+  /// Makes step() refuse (time_step_check::error: invalid_argument naming both values) or report once on
+  /// stderr (warn) any dt above dt_max, typically advise_time_step(rates).dt_critical.
+  void set_time_step_limit(S dt_max, time_step_check mode = time_step_check::error) {
+    if (!(dt_max > 0))
+      throw invalid_argument(polygrain::detail::concat("simulation::set_time_step_limit: expected > 0, got ", dt_max));
+    m_dt_limit = dt_max;
+    m_dt_mode = mode;
+  }
+  /// The time-step advisor for this scene and integrator (engine/time_step_advisor.hpp).
+  time_step_advice<S> advise_time_step(contact_rates<S> const& rates, S coordination = S(6)) const {
+    return engine::advise_time_step<Integrator>(m_bodies, m_radius, rates, coordination);
+  }
+
+  /// Uniform body-force field g (acceleration, m/s²), off by default.
+  void set_gravity(point_type const& g) {
+    if (!g.allFinite()) throw invalid_argument("simulation::set_gravity: the field must be finite");
+    m_gravity = g;
+  }
+
+  /// Auxiliary integrator state (for checkpoints).
+  std::vector<typename Integrator::per_body_type> const& integrator_state() const noexcept { return m_aux; }
+
+  /// Format version of save(); load() refuses other versions.
+  static constexpr std::uint32_t checkpoint_version = 1;
+
+  /// Writes the complete dynamic state: time, step count, every body column, the integrator's auxiliary
+  /// state, the contact keys and histories, gravity, and a checksum. Not the shapes or the policies: a
+  /// checkpoint is loaded into a simulation built from the same scene and policies, after which the run
+  /// continues bitwise identically to one never interrupted.
+  void save(std::ostream& os) const {
+    using aux_type = typename Integrator::per_body_type;
+    static_assert(std::is_trivially_copyable_v<aux_type>,
+                  "simulation::save: the integrator's per_body_type must be trivially copyable to be saved");
+    detail::binary_writer w(os);
+    w.bytes(checkpoint_magic, sizeof checkpoint_magic);
+    w.value(checkpoint_version);
+    w.value(std::uint32_t(sizeof(S)));
+    w.value(std::uint32_t(sizeof(history_type)));
+    w.value(std::uint32_t(sizeof(aux_type)));
+    w.value(std::uint64_t(m_bodies.size()));
+    w.value(std::uint64_t(m_world.size()));
+    w.value(m_time);
+    w.value(m_steps);
+    w.value(std::uint8_t(m_initialized));
+    w.value(std::uint8_t(m_gravity.has_value()));
+    point_type const g = m_gravity.value_or(point_type::Zero());
+    w.value(g.x());
+    w.value(g.y());
+    save_column(w, m_bodies.x);
+    w.array(m_bodies.theta);
+    save_column(w, m_bodies.v);
+    w.array(m_bodies.omega);
+    save_column(w, m_bodies.f);
+    w.array(m_bodies.tau);
+    w.array(m_bodies.mass);
+    w.array(m_bodies.inertia);
+    w.array(m_bodies.inv_mass);
+    w.array(m_bodies.inv_inertia);
+    w.array(m_aux);
+    w.array(m_table.keys());
+    w.array(m_table.histories());
+    std::uint64_t const sum = w.checksum();
+    w.value(sum);
+  }
+
+  /// Restores a state written by save(). Throws io_error naming `name` for a truncated or corrupt stream, a
+  /// foreign file, another format version, or a state that does not fit this simulation (scalar type, law,
+  /// integrator, number of bodies or vertices). On error the simulation is unchanged.
+  void load(std::istream& is, std::string const& name = "checkpoint") {
+    using aux_type = typename Integrator::per_body_type;
+    detail::binary_reader r(is, name);
+    char magic[sizeof checkpoint_magic];
+    r.bytes(magic, sizeof magic);
+    if (std::memcmp(magic, checkpoint_magic, sizeof magic) != 0)
+      throw io_error(name + ": not a polygrain checkpoint (bad magic bytes)");
+    auto const version = r.value<std::uint32_t>();
+    if (version != checkpoint_version)
+      throw io_error(polygrain::detail::concat(name, ": checkpoint format version ", version,
+                                               ", this build reads version ", checkpoint_version));
+    auto const s_size = r.value<std::uint32_t>(), h_size = r.value<std::uint32_t>(), a_size = r.value<std::uint32_t>();
+    if (s_size != sizeof(S) || h_size != sizeof(history_type) || a_size != sizeof(aux_type))
+      throw io_error(polygrain::detail::concat(name, ": written with scalar/history/integrator sizes ", s_size, "/",
+                                               h_size, "/", a_size, " bytes, this simulation has ", sizeof(S), "/",
+                                               sizeof(history_type), "/", sizeof(aux_type)));
+    auto const n = r.value<std::uint64_t>(), nv = r.value<std::uint64_t>();
+    if (n != m_bodies.size() || nv != m_world.size())
+      throw io_error(polygrain::detail::concat(name, ": holds ", n, " bodies with ", nv,
+                                               " vertices, this simulation has ", m_bodies.size(), " with ",
+                                               m_world.size()));
+    body_store<S> b = m_bodies;
+    S const time = r.template value<S>();
+    auto const steps = r.template value<std::uint64_t>();
+    bool const initialized = r.template value<std::uint8_t>() != 0;
+    bool const has_gravity = r.template value<std::uint8_t>() != 0;
+    S const gx = r.template value<S>(), gy = r.template value<S>();
+    point_type const gravity(gx, gy);
+    load_column(r, b.x, n);
+    b.theta = r.template array<S>(n);
+    load_column(r, b.v, n);
+    b.omega = r.template array<S>(n);
+    load_column(r, b.f, n);
+    b.tau = r.template array<S>(n);
+    b.mass = r.template array<S>(n);
+    b.inertia = r.template array<S>(n);
+    b.inv_mass = r.template array<S>(n);
+    b.inv_inertia = r.template array<S>(n);
+    auto aux = r.template array<aux_type>(n);
+    std::uint64_t const max_contacts = n * (n - 1) / 2 + 1;
+    auto keys = r.template array<contact::pair_key>(max_contacts);
+    auto histories = r.template array<history_type>(max_contacts);
+    std::uint64_t const expected = r.checksum();
+    if (r.template value<std::uint64_t>() != expected) throw io_error(name + ": corrupt (checksum mismatch)");
+    for (auto const* column : {&b.theta, &b.omega, &b.tau, &b.mass, &b.inertia, &b.inv_mass, &b.inv_inertia})
+      if (column->size() != n) throw io_error(name + ": corrupt (a body column has the wrong length)");
+    if (aux.size() != n) throw io_error(name + ": corrupt (integrator state of the wrong length)");
+    contact::contact_table<history_type> table;
+    try {
+      table.restore(std::move(keys), std::move(histories));
+    } catch (error const& e) {
+      throw io_error(name + ": corrupt contact table (" + e.what() + ")");
+    }
+    // Everything read and checked: commit.
+    m_bodies = std::move(b);
+    m_aux = std::move(aux);
+    m_table = std::move(table);
+    m_time = time;
+    m_steps = steps;
+    m_initialized = initialized;
+    m_gravity = has_gravity ? std::optional<point_type>(gravity) : std::nullopt;
+    m_contacts.clear();
+    invalidate_broad_phase();
+    update_world_vertices();
+  }
+
+ private:
+  template <class T, class = void>
+  struct has_invalidate : std::false_type {};
+  template <class T>
+  struct has_invalidate<T, std::void_t<decltype(std::declval<T&>().invalidate())>> : std::true_type {};
+
+  static constexpr char checkpoint_magic[8] = {'P', 'G', 'R', 'N', 'C', 'K', 'P', 'T'};
+
+  static void save_column(detail::binary_writer& w, std::vector<point_type> const& c) {
+    std::vector<std::array<S, 2>> flat(c.size());
+    for (std::size_t i = 0; i < c.size(); ++i) flat[i] = {c[i].x(), c[i].y()};
+    w.array(flat);
+  }
+  static void load_column(detail::binary_reader& r, std::vector<point_type>& c, std::uint64_t n) {
+    auto const flat = r.template array<std::array<S, 2>>(n);
+    if (flat.size() != n) throw io_error(r.what() + ": corrupt (a body column has the wrong length)");
+    c.resize(flat.size());
+    for (std::size_t i = 0; i < flat.size(); ++i) c[i] = point_type(flat[i][0], flat[i][1]);
+  }
+
+  void check_time_step(S dt) {
+    if (!(dt > 0) || !std::isfinite(dt))
+      throw invalid_argument(polygrain::detail::concat("simulation::step: dt must be finite and > 0, got ", dt));
+    if (dt > m_dt_limit) {
+      auto const message = polygrain::detail::concat("simulation::step: dt = ", dt,
+                                                     " exceeds the stability limit ", m_dt_limit,
+                                                     " (set_time_step_limit; see advise_time_step)");
+      if (m_dt_mode == time_step_check::error) throw invalid_argument(message);
+      if (!m_dt_warned) std::fprintf(stderr, "polygrain warning: %s\n", message.c_str());
+      m_dt_warned = true;
+    }
+  }
+
+  // The integrator needs the accelerations of the initial state. Their evaluation must not commit contact
+  // history (that happens once per step), so the table is restored afterwards.
+  void initialize(S dt) {
+    auto const saved = m_table;
+    compute_forces(dt);
+    m_table = saved;
+    m_integrator.initialize(m_bodies, m_aux, dt);
+    m_initialized = true;
+  }
+
+  // The force stages of a step, in order.
+  void compute_forces(S dt) {
+    update_world_vertices();
+    find_candidate_pairs();
+    find_contacts();
+    m_table.update(m_keys);
+    apply_contact_laws(dt);
+    apply_body_forces();
+    if constexpr (detail::has_add_forces<Boundary, simulation>::value) m_boundary.add_forces(*this);
+  }
+
+  void update_world_vertices() {
+    for (std::size_t i = 0; i < m_bodies.size(); ++i)
+      m_shapes[m_bodies.shape[i]].to_world(m_bodies.x[i], m_bodies.theta[i], m_world.begin() + m_offset[i]);
+  }
+
+  void find_candidate_pairs() { m_broad_phase.find_pairs(m_bodies.x, m_radius, m_candidates); }
+
+  // Narrow phase: the overlap of every candidate pair; n̂ ⟂ C oriented from i to j (targets §1.3).
+  void find_contacts() {
+    m_keys.clear();
+    m_contacts.clear();
+    for (auto const key : m_candidates) {
+      std::uint32_t const i = contact::first_of(key), j = contact::second_of(key);
+      if (m_bodies.inv_mass[i] == 0 && m_bodies.inv_mass[j] == 0 && m_bodies.inv_inertia[i] == 0 &&
+          m_bodies.inv_inertia[j] == 0)
+        continue;  // two bodies of prescribed motion: nothing to compute
+      auto const a = world_vertices(i), b = world_vertices(j);
+      auto const ov = m_overlap(a.data, a.count, b.data, b.count);
+      if (!ov) continue;
+      contact_record<S> r;
+      r.key = key;
+      auto& g = r.geometry;
+      g.area = ov->area;
+      g.length = ov->contact_length();
+      g.point = ov->centroid;
+      g.branch_i = ov->centroid - m_bodies.x[i];
+      g.branch_j = ov->centroid - m_bodies.x[j];
+      point_type n = point_type(ov->contact_line.y(), -ov->contact_line.x()) / g.length;
+      S const side = n.dot(g.branch_i);
+      if (side < 0 || (side == 0 && n.dot(point_type(m_bodies.x[j] - m_bodies.x[i])) < 0)) n = -n;
+      g.normal = n;
+      g.tangent = perp(n);
+      r.crossings = unsigned(ov->crossing_count());
+      r.line_kind = ov->line_kind;
+      m_keys.push_back(key);
+      m_contacts.push_back(r);
+    }
+  }
+
+  // Every contact through the law, and the forces and torques on both bodies: force on i F = −fn n̂ − ft t̂ at
+  // x_c, torque ℓ_i × F; on j the opposite force, torque ℓ_j × (−F).
+  void apply_contact_laws(S dt) {
+    m_bodies.clear_forces();
+    for (std::size_t c = 0; c < m_contacts.size(); ++c) {
+      auto& r = m_contacts[c];
+      std::uint32_t const i = contact::first_of(r.key), j = contact::second_of(r.key);
+      auto const& g = r.geometry;
+      point_type const vc = m_bodies.v[i] - m_bodies.v[j] + m_bodies.omega[i] * perp(g.branch_i) -
+                            m_bodies.omega[j] * perp(g.branch_j);
+      contact::contact_kinematics<S> k;
+      k.vn = vc.dot(g.normal);
+      k.vt = vc.dot(g.tangent);
+      S const inv = m_bodies.inv_mass[i] + m_bodies.inv_mass[j];
+      k.m_eff = inv > 0 ? 1 / inv : S(0);
+      r.force = m_law(g, k, m_table.history(c), dt);
+      point_type const F = -r.force.fn * g.normal - r.force.ft * g.tangent;
+      m_bodies.f[i] += F;
+      m_bodies.tau[i] += cross(g.branch_i, F);
+      m_bodies.f[j] -= F;
+      m_bodies.tau[j] -= cross(g.branch_j, F);
+    }
+  }
+
+  void apply_body_forces() {
+    if (!m_gravity) return;
+    for (std::size_t i = 0; i < m_bodies.size(); ++i) m_bodies.f[i] += m_bodies.mass[i] * *m_gravity;
+  }
+
+  void check_finite() const {
+    for (std::size_t i = 0; i < m_bodies.size(); ++i)
+      if (!m_bodies.x[i].allFinite() || !std::isfinite(m_bodies.theta[i]))
+        throw numerical_error(polygrain::detail::concat(
+            "simulation::step: body ", i, " reached a non-finite state at step ", m_steps + 1, " (t = ", m_time,
+            "); the time step is probably beyond the stability limit: see engine::advise_time_step"));
+  }
+
+  std::vector<geometry::polygon<S>> m_shapes;
+  body_store<S> m_bodies;
+  Law m_law;
+  Integrator m_integrator;
+  Boundary m_boundary;
+  BroadPhase m_broad_phase;
+  Overlap m_overlap;
+
+  std::vector<typename Integrator::per_body_type> m_aux;
+  std::vector<S> m_radius;
+  std::vector<std::uint32_t> m_offset;  // CSR: body i owns m_world[m_offset[i] .. m_offset[i+1])
+  std::vector<point_type> m_world;
+  std::vector<contact::pair_key> m_candidates, m_keys;
+  std::vector<contact_record<S>> m_contacts;
+  contact::contact_table<history_type> m_table;
+  std::optional<point_type> m_gravity;
+  S m_dt_limit = std::numeric_limits<S>::infinity();
+  time_step_check m_dt_mode = time_step_check::error;
+  bool m_dt_warned = false;
+  S m_time = 0;
+  std::uint64_t m_steps = 0;
+  bool m_initialized = false;
+};
+
+}  // namespace polygrain::engine
+
+namespace polygrain {
+using engine::simulation;
+}

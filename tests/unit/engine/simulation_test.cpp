@@ -1,0 +1,252 @@
+// SPDX-License-Identifier: MIT
+// The simulation: analytic two-body collision, conservation laws on a free packing, clones, checkpoints
+// (bitwise continuation and every error), determinism hashes per scalar type, time-step validation.
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "catch.hpp"
+#include "polygrain/contact/frictionless_law.hpp"
+#include "polygrain/contact/paper_law.hpp"
+#include "polygrain/engine/checkpoint.hpp"
+#include "polygrain/engine/simulation.hpp"
+#include "polygrain/engine/state_hash.hpp"
+#include "polygrain/geometry/sample.hpp"
+#include "polygrain/geometry/voronoi_tessellation.hpp"
+#include "polygrain/integrate/gear.hpp"
+#include "polygrain/integrate/velocity_verlet.hpp"
+
+using polygrain::vec2;
+namespace contact = polygrain::contact;
+namespace engine = polygrain::engine;
+namespace geometry = polygrain::geometry;
+namespace integrate = polygrain::integrate;
+using Catch::Matchers::Contains;
+
+namespace {
+
+template <class S>
+engine::scene<S> two_squares(S gap_fraction, S y_offset) {
+  std::vector<geometry::polygon<S>> p;
+  p.emplace_back(std::vector<vec2<S>>{{0, 0}, {1, 0}, {1, 1}, {0, 1}});
+  S const x0 = 1 + gap_fraction;
+  p.emplace_back(std::vector<vec2<S>>{{x0, y_offset}, {x0 + 1, y_offset}, {x0 + 1, y_offset + 1}, {x0, y_offset + 1}});
+  return engine::make_scene(std::move(p), S(1));
+}
+
+// gear5 with the paper's damping (γn·t_s = 10) needs dt ≤ 0.005 t_s in a packing (docs/integrators.md): the
+// damping of a body's ~6 contacts adds up. The tests use t_s = 1 and dt = 0.004.
+constexpr double dt_packing = 0.004;
+
+// A 10 × 10 Voronoi sample, slightly shrunk towards its centre so that it starts compressed, with random
+// velocities: a busy, seeded scene of 100 polygons.
+template <class S>
+engine::scene<S> busy_packing(std::uint64_t seed) {
+  auto const t = geometry::voronoi_tessellation<S>(10, 10, S(1), seed);
+  auto const smp = geometry::build_sample(t);
+  auto sc = engine::make_scene(smp.polygons, S(1));
+  std::mt19937_64 rng(seed);
+  auto u = [&] { return S(double(rng() >> 11) * 0x1.0p-53); };
+  vec2<S> const centre(5, 5);
+  for (std::size_t i = 0; i < sc.bodies.size(); ++i) {
+    sc.bodies.x[i] = centre + S(0.995) * (sc.bodies.x[i] - centre);
+    sc.bodies.v[i] = vec2<S>(u() - S(0.5), u() - S(0.5)) * S(0.05);
+    sc.bodies.omega[i] = (u() - S(0.5)) * S(0.05);
+  }
+  return sc;
+}
+
+template <class S>
+contact::paper_law<S> unit_paper_law() {
+  // kn = 1, mean polygon mass 1: t_s = 1. α1 = 0.1, α2 = 0.5 as in the paper, μ = 0.25.
+  return contact::make_paper_law<S>(S(1), S(0.33), S(0.25), S(10), S(2), S(1e-9));
+}
+
+template <class S>
+using paper_sim = polygrain::simulation<contact::paper_law<S>, integrate::gear5<S>>;
+
+template <class Sim>
+vec2<double> momentum(Sim const& sim) {
+  vec2<double> p = vec2<double>::Zero();
+  for (std::size_t i = 0; i < sim.size(); ++i) p += double(sim.bodies().mass[i]) * sim.bodies().v[i].template cast<double>();
+  return p;
+}
+template <class Sim>
+double angular_momentum(Sim const& sim) {
+  double l = 0;
+  for (std::size_t i = 0; i < sim.size(); ++i) {
+    auto const& b = sim.bodies();
+    l += double(b.mass[i]) * double(polygrain::cross(b.x[i], b.v[i])) + double(b.inertia[i]) * double(b.omega[i]);
+  }
+  return l;
+}
+
+}  // namespace
+
+TEST_CASE("engine: head-on collision of two squares matches the analytic restitution", "[engine]") {
+  // Overlap-area law on two aligned squares (collinear top and bottom edges: the clipper's degenerate case):
+  // A = δ·1, L_c = 1, so fn = kn·δ (a linear spring) plus the dashpot γn·m·vn: e = exp(−ζπ/√(1−ζ²)) with
+  // ω0 = √(kn/m), ζ = γn/(2ω0), m = m_eff. (Offset squares would also spin: the force acts off-centre.)
+  double const kn = 1e4, gamma_n = 20;
+  auto law = contact::make_frictionless_law(kn, gamma_n, 1e-9);
+  polygrain::simulation<contact::frictionless_law<double>, integrate::gear5<double>> sim(two_squares(dt_packing, 0.0), law);
+  double const v0 = 0.1;
+  sim.bodies().v[0] = vec2<double>(v0 / 2, 0);
+  sim.bodies().v[1] = vec2<double>(-v0 / 2, 0);
+  double const m_eff = 0.5, w0 = std::sqrt(kn / m_eff), zeta = gamma_n / (2 * w0);
+  double const dt = 0.002 / w0;
+  bool touched = false;
+  for (int k = 0; k < 200000 && !(touched && sim.contacts().empty()); ++k) {
+    sim.step(dt);
+    touched = touched || !sim.contacts().empty();
+  }
+  REQUIRE(touched);
+  double const v_rel = sim.bodies().v[1].x() - sim.bodies().v[0].x();
+  double const e = v_rel / v0;
+  double const expected = std::exp(-zeta * M_PI / std::sqrt(1 - zeta * zeta));
+  CAPTURE(zeta, e, expected);
+  CHECK(e == Approx(expected).epsilon(2e-3));
+  CHECK(std::abs(sim.bodies().v[0].y()) < 1e-15);  // no friction, no spurious tangential force
+  CHECK(std::abs(sim.bodies().omega[0]) < 1e-15);
+}
+
+TEST_CASE("engine: a free packing conserves momentum and angular momentum", "[engine]") {
+  paper_sim<double> sim(busy_packing<double>(7), unit_paper_law<double>());
+  auto const p0 = momentum(sim);
+  double const l0 = angular_momentum(sim);
+  std::size_t max_contacts = 0;
+  for (int k = 0; k < 400; ++k) {
+    sim.step(dt_packing);
+    max_contacts = std::max(max_contacts, sim.contacts().size());
+  }
+  CHECK(max_contacts > 150);  // the sample is really in contact
+  CHECK((momentum(sim) - p0).norm() < 1e-14);
+  // Gear's predictor–corrector does not conserve x × v exactly (x and v get different corrector weights):
+  // measured 1e-4 of L here. Velocity Verlet does, to round-off: contact forces are equal, opposite and act
+  // at the same point x_c, so the torques cancel about any origin.
+  CHECK(std::abs(angular_momentum(sim) - l0) < 1e-3 * std::abs(l0));
+  polygrain::simulation<contact::paper_law<double>, integrate::velocity_verlet<double>> verlet(
+      busy_packing<double>(7), unit_paper_law<double>());
+  for (int k = 0; k < 400; ++k) verlet.step(dt_packing);
+  CHECK((momentum(verlet) - p0).norm() < 1e-14);
+  CHECK(std::abs(angular_momentum(verlet) - l0) < 1e-12);
+}
+
+TEST_CASE("engine: a copy is an independent clone", "[engine]") {
+  paper_sim<double> a(busy_packing<double>(3), unit_paper_law<double>());
+  a.run(dt_packing, 50);
+  auto b = a;
+  a.run(dt_packing, 50);
+  b.run(dt_packing, 50);
+  CHECK(engine::state_hash(a.bodies()) == engine::state_hash(b.bodies()));
+  auto c = a;
+  c.bodies().v[0] += vec2<double>(0.1, 0);
+  c.run(dt_packing, 10);
+  a.run(dt_packing, 10);
+  CHECK(engine::state_hash(a.bodies()) != engine::state_hash(c.bodies()));
+  auto d = b;  // b was not disturbed by c
+  d.run(dt_packing, 10);
+  CHECK(engine::state_hash(a.bodies()) == engine::state_hash(d.bodies()));
+}
+
+TEST_CASE("engine: a run continues bitwise identically after a checkpoint", "[engine][checkpoint]") {
+  auto const scene = busy_packing<double>(5);
+  paper_sim<double> reference(scene, unit_paper_law<double>());
+  reference.run(dt_packing, 120);
+  std::stringstream saved;
+  reference.save(saved);
+  reference.run(dt_packing, 120);
+
+  paper_sim<double> resumed(scene, unit_paper_law<double>());
+  resumed.load(saved);
+  CHECK(resumed.step_count() == 120);
+  resumed.run(dt_packing, 120);
+  CHECK(engine::state_hash(resumed.bodies()) == engine::state_hash(reference.bodies()));
+  CHECK(resumed.time() == reference.time());
+  CHECK(resumed.contact_table().keys() == reference.contact_table().keys());
+
+  // Through a file, too.
+  std::string const path = "polygrain_checkpoint_test.bin";
+  engine::save_checkpoint(reference, path);
+  paper_sim<double> from_file(scene, unit_paper_law<double>());
+  engine::load_checkpoint(from_file, path);
+  CHECK(engine::state_hash(from_file.bodies()) == engine::state_hash(reference.bodies()));
+  std::remove(path.c_str());
+}
+
+TEST_CASE("engine: bad checkpoints give clear errors and leave the simulation unchanged", "[engine][checkpoint]") {
+  auto const scene = busy_packing<double>(5);
+  paper_sim<double> sim(scene, unit_paper_law<double>());
+  sim.run(dt_packing, 20);
+  std::stringstream good;
+  sim.save(good);
+  std::string const bytes = good.str();
+  paper_sim<double> target(scene, unit_paper_law<double>());
+  auto const before = engine::state_hash(target.bodies());
+  auto load = [&](std::string const& data) {
+    std::istringstream is(data);
+    target.load(is, "test checkpoint");
+  };
+  REQUIRE_THROWS_WITH(load(bytes.substr(0, bytes.size() / 2)), Contains("test checkpoint: truncated"));
+  std::string corrupt = bytes;
+  corrupt[bytes.size() / 2] ^= 0x40;
+  REQUIRE_THROWS_WITH(load(corrupt), Contains("corrupt"));
+  std::string foreign = bytes;
+  foreign[0] = 'X';
+  REQUIRE_THROWS_WITH(load(foreign), Contains("not a polygrain checkpoint"));
+  std::string version = bytes;
+  version[8] = 99;
+  REQUIRE_THROWS_WITH(load(version), Contains("format version 99"));
+  CHECK(engine::state_hash(target.bodies()) == before);
+  // A checkpoint of another scene, or of another scalar type.
+  paper_sim<double> other(busy_packing<double>(5), unit_paper_law<double>());
+  std::stringstream small;
+  polygrain::simulation<contact::paper_law<float>, integrate::gear5<float>> f(busy_packing<float>(5),
+                                                                              unit_paper_law<float>());
+  f.save(small);
+  REQUIRE_THROWS_WITH(load(small.str()), Contains("scalar/history/integrator sizes 4/4/"));
+  REQUIRE_THROWS_WITH(engine::load_checkpoint(target, "/nonexistent/dir/ckpt.bin"), Contains("cannot open"));
+}
+
+TEST_CASE("engine: determinism hash of a seeded 100-polygon packing", "[engine][determinism]") {
+  // Update these only in a commit that means to change results (and say so in its message).
+  paper_sim<double> d(busy_packing<double>(11), unit_paper_law<double>());
+  std::size_t max_contacts = 0;
+  for (int k = 0; k < 300; ++k) {
+    d.step(dt_packing);
+    max_contacts = std::max(max_contacts, d.contacts().size());
+  }
+  polygrain::simulation<contact::paper_law<float>, integrate::gear5<float>> f(busy_packing<float>(11),
+                                                                              unit_paper_law<float>());
+  f.run(float(dt_packing), 300);
+  std::printf("determinism: double %016llx float %016llx\n", (unsigned long long)engine::state_hash(d.bodies()),
+              (unsigned long long)engine::state_hash(f.bodies()));
+  CHECK(max_contacts > 200);
+  CHECK(engine::state_hash(d.bodies()) == 0xdeb1410c32c3c95eull);
+  CHECK(engine::state_hash(f.bodies()) == 0x6afa443bff15e3adull);
+}
+
+TEST_CASE("engine: invalid time steps and blow-ups are reported", "[engine]") {
+  paper_sim<double> sim(busy_packing<double>(2), unit_paper_law<double>());
+  REQUIRE_THROWS_WITH(sim.step(0.0), Contains("dt must be finite and > 0, got 0"));
+  REQUIRE_THROWS_WITH(sim.step(std::nan("")), Contains("dt must be finite"));
+  REQUIRE_THROWS_WITH(sim.step(-1.0), Contains("got -1"));
+  // The advisor: gear5 with the paper's damping is damping-bound at ~0.0046 t_s, below the paper's 0.01 t_s.
+  auto const advice = sim.advise_time_step(engine::rates_of(sim.law()));
+  INFO(advice.summary());
+  CHECK(advice.damping_bound);
+  CHECK(advice.dt_critical == Approx(0.163 / 36));
+  sim.set_time_step_limit(advice.dt_critical);
+  REQUIRE_THROWS_WITH(sim.step(0.01), Contains("dt = 0.01 exceeds the stability limit 0.0045"));
+  sim.step(dt_packing);  // 0.004 is fine
+  // A non-finite state (here injected; in practice a diverging run) stops the step with the body and the step
+  // named, instead of propagating NaNs. (An unstable gear5 packing at dt = 0.1 mostly flies apart instead.)
+  paper_sim<double> wild(busy_packing<double>(2), unit_paper_law<double>());
+  wild.run(dt_packing, 3);
+  wild.bodies().v[17].x() = std::nan("");
+  REQUIRE_THROWS_WITH(wild.step(dt_packing), Contains("body 17 reached a non-finite state at step 4"));
+}
