@@ -10,15 +10,22 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <vector>
 
 #include "polygrain/core/error.hpp"
 #include "polygrain/core/vec2.hpp"
 #include "polygrain/detail/format.hpp"
-#include "polygrain/detail/small_vector.hpp"
 #include "polygrain/geometry/detail/area_moments.hpp"
 #include "polygrain/geometry/detail/contact_line.hpp"
 #include "polygrain/geometry/detail/local_frame.hpp"
 #include "polygrain/geometry/overlap.hpp"
+
+// The hot helpers of convex_clip must be inlined, which g++ does not always decide to do by itself.
+#if defined(__GNUC__) || defined(__clang__)
+#define POLYGRAIN_CLIPPER_INLINE inline __attribute__((always_inline))
+#else
+#define POLYGRAIN_CLIPPER_INLINE inline
+#endif
 
 namespace polygrain::geometry {
 
@@ -65,29 +72,63 @@ inline unsigned lowest_set_bit(std::uint64_t x) noexcept {
 }
 
 /// Signed distance (times the edge length) of the point of the box [lo, hi] farthest inside (max) and
-/// farthest outside (min) the half-plane left of the edge from p to p + e.
+/// farthest outside (min) the half-plane left of the edge from p to p + e. The box comes as lo_yx = (lo.y, lo.x)
+/// and hi_yx = (hi.y, hi.x): then the y and the x terms are the two lanes of one SIMD register.
 template <class S>
-void box_extent(vec2<S> const& p, vec2<S> const& e, vec2<S> const& lo, vec2<S> const& hi, S& dmin, S& dmax) noexcept {
-  // d(q) = e.x (q.y − p.y) − e.y (q.x − p.x): separable in q.x and q.y.
-  S const ylo = e.x() * (lo.y() - p.y()), yhi = e.x() * (hi.y() - p.y());
-  S const xlo = -e.y() * (lo.x() - p.x()), xhi = -e.y() * (hi.x() - p.x());
-  dmin = std::min(ylo, yhi) + std::min(xlo, xhi);
-  dmax = std::max(ylo, yhi) + std::max(xlo, xhi);
+POLYGRAIN_CLIPPER_INLINE void box_extent(vec2<S> const& p, vec2<S> const& e, Eigen::Array<S, 2, 1> const& lo_yx,
+                Eigen::Array<S, 2, 1> const& hi_yx, S& dmin, S& dmax) noexcept {
+  // d(q) = e.x (q.y − p.y) − e.y (q.x − p.x): separable in q.x and q.y, each term extremal at lo or hi.
+  using lanes = Eigen::Array<S, 2, 1>;
+  lanes const w(e.x(), -e.y()), r(p.y(), p.x());
+  lanes const at_lo = w * (lo_yx - r), at_hi = w * (hi_yx - r);  // (y term, x term) at lo and at hi
+  lanes const mn = at_lo.min(at_hi), mx = at_lo.max(at_hi);
+  dmin = mn.x() + mn.y();
+  dmax = mx.x() + mx.y();
 }
-}  // namespace detail
+
+/// Scratch storage of convex_clip: with Fixed, N elements on the stack, neither initialised nor destroyed (the
+/// narrow phase of two cells must not pay for a constructor per buffer); without, n elements on the heap.
+template <class T, std::size_t N, bool Fixed>
+class scratch_array {
+ public:
+  explicit scratch_array(std::size_t) noexcept {}
+  T* data() noexcept { return m_items; }
+
+ private:
+  T m_items[N];
+};
+
+template <class T, std::size_t N>
+class scratch_array<T, N, false> {
+ public:
+  explicit scratch_array(std::size_t n) : m_items(n) {}
+  T* data() noexcept { return m_items.data(); }
+  void grow(std::size_t n) { m_items.resize(n); }
+
+ private:
+  std::vector<T> m_items;
+};
 
 template <class S>
-std::optional<overlap<S>> convex_clipper::operator()(vec2<S> const* a_world, std::size_t na,
-                                                     vec2<S> const* b_world, std::size_t nb) const {
-  using point_type = vec2<S>;
-  using polygrain::detail::small_vector;
-  if (na < 3 || nb < 3)
-    throw invalid_polygon(polygrain::detail::concat("convex_overlap: polygons need at least 3 vertices, got ", na,
-                                                    " and ", nb));
+struct clipped_edge {
+  S t0, t1;
+  int e0, e1;  // entering / leaving edge of b, −1 if none
+};
 
-  // Scratch buffers, accessed through raw pointers (small_vector::operator[] tests inline-or-heap each time).
+enum class clip_status { disjoint, overlapping, retry_on_heap };
+
+/// The body of convex_clipper::operator() (see the algorithm there), writing into `o` when it returns
+/// overlapping. Fixed: both polygons have at most inline_vertices vertices and every buffer lives on the stack;
+/// should the overlap polygon not fit its buffer, which valid input never does, it returns retry_on_heap and the
+/// caller repeats with Fixed = false. Both variants do exactly the same arithmetic.
+template <bool Fixed, class S>
+clip_status convex_clip(vec2<S> const* a_world, std::size_t na, vec2<S> const* b_world, std::size_t nb,
+                        S min_line_fraction, overlap<S>& o) {
+  using point_type = vec2<S>;
+  constexpr std::size_t N = inline_vertices;
+
   point_type const origin = a_world[0];
-  detail::local_points<S> a_buf(na), b_buf(nb), ea_buf(na), eb_buf(nb);
+  scratch_array<point_type, N, Fixed> a_buf(na), b_buf(nb), ea_buf(na), eb_buf(nb);
   point_type* const a = a_buf.data();
   point_type* const b = b_buf.data();
   point_type* const ea = ea_buf.data();
@@ -95,99 +136,99 @@ std::optional<overlap<S>> convex_clipper::operator()(vec2<S> const* a_world, std
   point_type alo, ahi, blo, bhi;
   for (std::size_t k = 0; k < na; ++k) a[k] = a_world[k] - origin;
   for (std::size_t e = 0; e < nb; ++e) b[e] = b_world[e] - origin;
-  alo = ahi = a[0];
+  alo = ahi = a_world[0] - origin;  // = a[0], read from the input: g++ cannot tell that the scratch is filled
   for (std::size_t k = 0; k < na; ++k) {
     ea[k] = a[k + 1 == na ? 0 : k + 1] - a[k];
     alo = alo.cwiseMin(a[k]);
     ahi = ahi.cwiseMax(a[k]);
   }
-  blo = bhi = b[0];
+  blo = bhi = b_world[0] - origin;
   for (std::size_t e = 0; e < nb; ++e) {
     eb[e] = b[e + 1 == nb ? 0 : e + 1] - b[e];
     blo = blo.cwiseMin(b[e]);
     bhi = bhi.cwiseMax(b[e]);
   }
-  if (ahi.x() < blo.x() || bhi.x() < alo.x() || ahi.y() < blo.y() || bhi.y() < alo.y()) return std::nullopt;
+  if (ahi.x() < blo.x() || bhi.x() < alo.x() || ahi.y() < blo.y() || bhi.y() < alo.y()) return clip_status::disjoint;
 
   // 0. Box filters. |rounding error of d| ≤ ~8 ε (|e.x| + |e.y|) span; the margin is 4 times that.
   S const span = std::max({std::abs(alo.x()), std::abs(alo.y()), std::abs(ahi.x()), std::abs(ahi.y()),
                            std::abs(blo.x()), std::abs(blo.y()), std::abs(bhi.x()), std::abs(bhi.y())});
   S const margin_factor = 32 * std::numeric_limits<S>::epsilon() * span;
-  small_vector<std::uint32_t, detail::inline_vertices> active_buf(nb);
+  Eigen::Array<S, 2, 1> const alo_yx(alo.y(), alo.x()), ahi_yx(ahi.y(), ahi.x());
+  Eigen::Array<S, 2, 1> const blo_yx(blo.y(), blo.x()), bhi_yx(bhi.y(), bhi.x());
+  scratch_array<std::uint32_t, N, Fixed> active_buf(nb);
   std::uint32_t* const active = active_buf.data();
   std::size_t n_active = 0;
   for (std::size_t e = 0; e < nb; ++e) {
     S dmin, dmax;
-    detail::box_extent(b[e], eb[e], alo, ahi, dmin, dmax);
+    box_extent(b[e], eb[e], alo_yx, ahi_yx, dmin, dmax);
     S const margin = margin_factor * (std::abs(eb[e].x()) + std::abs(eb[e].y()));
-    if (dmax < -margin) return std::nullopt;  // a's box wholly outside this edge of b
+    if (dmax < -margin) return clip_status::disjoint;  // a's box wholly outside this edge of b
     if (!(dmin > margin)) active[n_active++] = std::uint32_t(e);
   }
-  small_vector<unsigned char, detail::inline_vertices> relevant_buf(na), computed_buf(na);
+  scratch_array<unsigned char, N, Fixed> relevant_buf(na);
   unsigned char* const relevant = relevant_buf.data();
-  unsigned char* const computed = computed_buf.data();
   for (std::size_t k = 0; k < na; ++k) {
     S dmin, dmax;
-    detail::box_extent(a[k], ea[k], blo, bhi, dmin, dmax);
+    box_extent(a[k], ea[k], blo_yx, bhi_yx, dmin, dmax);
     S const margin = margin_factor * (std::abs(ea[k].x()) + std::abs(ea[k].y()));
-    if (dmax < -margin) return std::nullopt;  // b's box wholly outside this edge of a
+    if (dmax < -margin) return clip_status::disjoint;  // b's box wholly outside this edge of a
     relevant[k] = !(dmin > margin);
-    computed[k] = 0;
   }
 
   // 1. Signed distances of the endpoints of relevant edges to the active edges of b, and per vertex the bit
   // set of active edges it is not strictly inside (one 64-bit word per 64 active edges: one word for cells).
-  std::size_t const words = n_active == 0 ? 1 : (n_active + 63) / 64;
-  small_vector<S, detail::inline_vertices * detail::inline_vertices> d_buf(na * (n_active == 0 ? 1 : n_active));
-  small_vector<std::uint64_t, detail::inline_vertices> outside_buf(na * words);
+  std::size_t const words = Fixed || n_active == 0 ? 1 : (n_active + 63) / 64;
+  scratch_array<S, N * N, Fixed> d_buf(na * (n_active == 0 ? 1 : n_active));
+  scratch_array<std::uint64_t, N, Fixed> outside_buf(na * words);
+  scratch_array<unsigned char, N, Fixed> computed_buf(na);
+  scratch_array<point_type, N, Fixed> act_b_buf(nb), act_eb_buf(nb);
   S* const d = d_buf.data();
   std::uint64_t* const outside = outside_buf.data();
-  auto compute_vertex = [&](std::size_t k) {
-    if (computed[k]) return;
-    computed[k] = 1;
+  unsigned char* const computed = computed_buf.data();
+  point_type* const act_b = act_b_buf.data();  // b_e and its edge for the active edges, in order: the inner
+  point_type* const act_eb = act_eb_buf.data();  // loop below then streams through memory without indirection
+  for (std::size_t i = 0; i < n_active; ++i) act_b[i] = b[active[i]], act_eb[i] = eb[active[i]];
+  for (std::size_t k = 0; k < na; ++k) {
+    computed[k] = relevant[k] | relevant[k == 0 ? na - 1 : k - 1];
+    if (!computed[k]) continue;
+    point_type const ak = a[k];
+    S* const dk = d + k * n_active;
     for (std::size_t w = 0; w < words; ++w) {
       std::size_t const i0 = 64 * w, i1 = std::min(n_active, i0 + 64);
       std::uint64_t bits = 0;  // in a register: or-ing into memory makes a store-to-load chain
       for (std::size_t i = i0; i < i1; ++i) {
-        std::uint32_t const e = active[i];
-        S const v = cross(eb[e], point_type(a[k] - b[e]));
-        d[k * n_active + i] = v;
+        S const v = cross(act_eb[i], point_type(ak - act_b[i]));
+        dk[i] = v;
         bits |= std::uint64_t(!(v > 0)) << (i - i0);
       }
       outside[k * words + w] = bits;
     }
-  };
-  for (std::size_t k = 0; k < na; ++k)
-    if (relevant[k]) {
-      compute_vertex(k);
-      compute_vertex(k + 1 == na ? 0 : k + 1);
-    }
-  auto inside = [&](std::size_t k) {  // a_k strictly inside b (vertices of irrelevant edges only: outside)
-    if (!computed[k]) return false;
-    for (std::size_t w = 0; w < words; ++w)
-      if (outside[k * words + w] != 0) return false;
-    return true;
-  };
+  }
 
   // 2. Clip the relevant edges of a. Only the half-planes one end violates matter (both ends inside: no
   // constraint; both ends outside one: the edge misses b); they are visited in increasing edge order so that
   // ties resolve as in a plain loop over all edges.
-  struct clipped_edge {
-    S t0, t1;
-    int e0, e1;  // entering / leaving edge of b, −1 if none
-  };
-  auto clip = [&](std::size_t k, clipped_edge& c) -> bool {
+  scratch_array<clipped_edge<S>, N, Fixed> edges_buf(na);
+  scratch_array<unsigned char, N, Fixed> has_buf(na);
+  clipped_edge<S>* const edges = edges_buf.data();
+  unsigned char* const has = has_buf.data();
+  std::size_t start = na;
+  for (std::size_t k = 0; k < na; ++k) {
+    has[k] = 0;
+    if (!relevant[k]) continue;
     std::size_t const k1 = k + 1 == na ? 0 : k + 1;
     S const* const d0 = d + k * n_active;
     S const* const d1 = d + k1 * n_active;
     std::uint64_t const* const out0 = outside + k * words;
     std::uint64_t const* const out1 = outside + k1 * words;
-    for (std::size_t w = 0; w < words; ++w)
-      if (out0[w] & out1[w]) return false;
-    c = clipped_edge{S(0), S(1), -1, -1};
+    bool misses = false;
+    for (std::size_t w = 0; w < words; ++w) misses |= (out0[w] & out1[w]) != 0;
+    if (misses) continue;
+    clipped_edge<S> c{S(0), S(1), -1, -1};
     for (std::size_t w = 0; w < words; ++w) {
       for (std::uint64_t bits = out0[w] | out1[w]; bits != 0; bits &= bits - 1) {
-        unsigned const bit = detail::lowest_set_bit(bits);
+        unsigned const bit = lowest_set_bit(bits);
         std::size_t const i = w * 64 + bit;
         int const e = int(active[i]);
         S const u = d0[i], v = d1[i];
@@ -199,59 +240,77 @@ std::optional<overlap<S>> convex_clipper::operator()(vec2<S> const* a_world, std
         }
       }
     }
-    return c.t0 < c.t1;  // false: grazes a vertex of b, or touches it
-  };
-
-  small_vector<clipped_edge, detail::inline_vertices> edges_buf(na);
-  small_vector<unsigned char, detail::inline_vertices> has_buf(na);
-  clipped_edge* const edges = edges_buf.data();
-  unsigned char* const has = has_buf.data();
-  std::size_t start = na;
-  for (std::size_t k = 0; k < na; ++k) {
-    has[k] = relevant[k] && clip(k, edges[k]);
-    if (has[k] && start == na && edges[k].e0 >= 0) start = k;
+    if (!(c.t0 < c.t1)) continue;  // grazes a vertex of b, or touches it
+    edges[k] = c;
+    has[k] = 1;
+    if (start == na && c.e0 >= 0) start = k;
   }
 
+  // The overlap polygon: at most 2 points per edge of a plus the pieces of ∂b, ≤ 2·na + nb points when the
+  // exits and entries go once around b (always, for valid input). The fixed buffer holds 3·N; should a piece
+  // of ∂b not fit, the caller starts over on the heap.
+  scratch_array<point_type, 3 * N, Fixed> poly_buf(2 * na + nb);
+  point_type* poly = poly_buf.data();
+  std::size_t np = 0, poly_capacity = Fixed ? 3 * N : 2 * na + nb;
+  auto append_b = [&](int from, int to) {  // b's vertices from+1 … to (cyclic), the piece of ∂b inside a
+    int const mb = int(nb);
+    std::size_t const count = std::size_t(to >= from ? to - from : to - from + mb);
+    if (np + count > poly_capacity) {
+      if constexpr (Fixed) {
+        return false;
+      } else {
+        poly_capacity = 2 * (np + count);
+        poly_buf.grow(poly_capacity);
+        poly = poly_buf.data();
+      }
+    }
+    for (int j = from; j != to;) {
+      j = j + 1 == mb ? 0 : j + 1;
+      poly[np++] = b[j];
+    }
+    return true;
+  };
+
   // 3. The overlap boundary, starting at the first edge that enters b (so that points[0] is an entry).
-  overlap<S> o;
-  detail::local_points<S> poly;
   if (start < na) {
+    o.points.resize(2 * na);  // inline for na ≤ N: inline_crossings = 2·N
+    point_type* const points = o.points.data();
+    std::size_t n_points = 0;
     int pending_exit = -1;  // edge of b through which a left b last
     int first_entry = -1;
-    int const mb = int(nb);
     for (std::size_t i = 0, k = start; i < na; ++i, k = k + 1 == na ? 0 : k + 1) {
       if (!has[k]) continue;
-      clipped_edge const& c = edges[k];
+      clipped_edge<S> const& c = edges[k];
       if (c.e0 >= 0) {
-        if (pending_exit >= 0)
-          for (int j = pending_exit; j != c.e0;) {  // b's vertices between the exit and this entry
-            j = j + 1 == mb ? 0 : j + 1;
-            poly.push_back(b[j]);
-          }
+        if (pending_exit >= 0 && !append_b(pending_exit, c.e0)) return clip_status::retry_on_heap;
         if (first_entry < 0) first_entry = c.e0;
         point_type const p = a[k] + c.t0 * ea[k];
-        poly.push_back(p);
-        o.points.push_back(p);
+        poly[np++] = p;
+        points[n_points++] = p;
       } else {
-        poly.push_back(a[k]);  // a_k strictly inside b
+        poly[np++] = a[k];  // a_k strictly inside b
       }
       if (c.e1 >= 0) {
         point_type const p = a[k] + c.t1 * ea[k];
-        poly.push_back(p);
-        o.points.push_back(p);
+        poly[np++] = p;
+        points[n_points++] = p;
         pending_exit = c.e1;
       }
     }
-    for (int j = pending_exit; j != first_entry;) {  // close the loop: back to the first entry
-      j = j + 1 == mb ? 0 : j + 1;
-      poly.push_back(b[j]);
-    }
+    if (!append_b(pending_exit, first_entry)) return clip_status::retry_on_heap;  // close the loop
+    o.points.resize(n_points);
   } else {
     // 4. No crossing: either one polygon contains the other (their boundaries may touch) or the interiors are
     // disjoint. All of a's vertices strictly inside b: a ⊂ b. All of b's strictly inside a: b ⊂ a. Otherwise
     // the boundaries touch (identical polygons, one inside the other against its edge, or touching from
     // outside): an interior point of either inside the other means containment, and the overlap is then the
     // smaller of the two.
+    auto inside = [&](std::size_t k) {  // a_k strictly inside b (vertices of irrelevant edges only: outside)
+      if (!computed[k]) return false;
+      for (std::size_t w = 0; w < words; ++w)
+        if (outside[k * words + w] != 0) return false;
+      return true;
+    };
     auto strictly_inside = [](point_type const& p, point_type const* q, point_type const* eq, std::size_t n) {
       for (std::size_t e = 0; e < n; ++e)
         if (!(cross(eq[e], point_type(p - q[e])) > 0)) return false;
@@ -265,31 +324,59 @@ std::optional<overlap<S>> convex_clipper::operator()(vec2<S> const* a_world, std
     bool a_in_b = true, b_in_a = true;
     for (std::size_t k = 0; k < na && a_in_b; ++k) a_in_b = inside(k);
     for (std::size_t k = 0; k < nb && b_in_a && !a_in_b; ++k) b_in_a = strictly_inside(b[k], a, ea, na);
+    bool use_a;
     if (a_in_b) {
-      poly = a_buf;
+      use_a = true;
     } else if (b_in_a) {
-      poly = b_buf;
+      use_a = false;
     } else if (strictly_inside(mean(a, na), b, eb, nb) || strictly_inside(mean(b, nb), a, ea, na)) {
-      S const area_a = detail::compute_area_moments(a, na, false).area;
-      S const area_b = detail::compute_area_moments(b, nb, false).area;
-      poly = area_a <= area_b ? a_buf : b_buf;
+      S const area_a = compute_area_moments(a, na, false).area;
+      S const area_b = compute_area_moments(b, nb, false).area;
+      use_a = area_a <= area_b;
     } else {
-      return std::nullopt;
+      return clip_status::disjoint;
     }
+    // poly holds ≥ 2·na + nb ≥ max(na, nb) points.
+    np = use_a ? na : nb;
+    std::copy(use_a ? a : b, (use_a ? a : b) + np, poly);
+    o.points.clear();
   }
 
   // 5. Moments relative to a vertex of the overlap itself: for a sliver 1e-12 wide the shoelace terms are then
   // 1e-12, not 1, and the centroid keeps its full relative accuracy.
-  if (poly.size() < 3) return std::nullopt;  // cannot happen for valid input; keeps flow analysis happy
+  if (np < 3) return clip_status::disjoint;  // cannot happen for valid input; keeps flow analysis happy
   point_type const pivot = poly[0];
-  for (auto& p : poly) p -= pivot;
-  auto const m = detail::compute_area_moments(poly.data(), poly.size());
-  if (!(m.area > 0)) return std::nullopt;
+  for (std::size_t k = 0; k < np; ++k) poly[k] -= pivot;
+  auto const m = compute_area_moments(poly, np);
+  if (!(m.area > 0)) return clip_status::disjoint;
   o.area = m.area;
   o.centroid = origin + (pivot + m.centroid);
-  detail::assign_contact_line(o, m, S(min_line_fraction));
+  assign_contact_line(o, m, min_line_fraction);
   for (auto& p : o.points) p += origin;
-  return o;
+  return clip_status::overlapping;
+}
+}  // namespace detail
+
+template <class S>
+std::optional<overlap<S>> convex_clipper::operator()(vec2<S> const* a, std::size_t na, vec2<S> const* b,
+                                                     std::size_t nb) const {
+  if (na < 3 || nb < 3)
+    throw invalid_polygon(polygrain::detail::concat("convex_overlap: polygons need at least 3 vertices, got ", na,
+                                                    " and ", nb));
+  // One named result for every return: built in the caller's object (NRVO), never copied. Engaged from the
+  // start because libstdc++ 12 zeroes the whole ~600-byte storage of a default-constructed (empty) optional,
+  // while in-place construction only runs overlap's member initialisers.
+  std::optional<overlap<S>> result(std::in_place);
+  using detail::clip_status;
+  clip_status status = clip_status::retry_on_heap;
+  if (na <= detail::inline_vertices && nb <= detail::inline_vertices)
+    status = detail::convex_clip<true>(a, na, b, nb, S(min_line_fraction), *result);
+  if (status == clip_status::retry_on_heap)
+    status = detail::convex_clip<false>(a, na, b, nb, S(min_line_fraction), *result);
+  if (status != clip_status::overlapping) result.reset();
+  return result;
 }
 
 }  // namespace polygrain::geometry
+
+#undef POLYGRAIN_CLIPPER_INLINE

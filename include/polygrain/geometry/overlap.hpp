@@ -26,6 +26,10 @@ template <class S>
 struct overlap {
   using point_type = vec2<S>;
 
+  /// User-provided so that value-initialisation (std::optional::emplace(), overlap<S>{}) runs the member
+  /// initialisers only, instead of first zeroing all ~600 bytes of the inline crossing buffer.
+  overlap() noexcept {}
+
   S area{};               ///< A = area(P_a ∩ P_b) > 0
   point_type centroid{};  ///< centroid of P_a ∩ P_b: the point of application of the contact force
 
