@@ -161,6 +161,9 @@ class simulation {
     m_gravity = g;
   }
 
+  /// The body-force field set by set_gravity, if any.
+  std::optional<point_type> const& gravity() const noexcept { return m_gravity; }
+
   /// Auxiliary integrator state (for checkpoints).
   std::vector<typename Integrator::per_body_type> const& integrator_state() const noexcept { return m_aux; }
 

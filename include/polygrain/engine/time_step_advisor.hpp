@@ -35,12 +35,16 @@ struct time_step_advice {
   }
 };
 
-/// Estimates for a packing whose bodies have up to `coordination` contacts (6 in a Voronoi packing). The
-/// fastest mode of such a network moves neighbours against each other; with the lightest body (mass m,
-/// inertia I, bounding radius r) on every side it has ω² ≈ (z/2)(kn + kt)·2/m, and its tangential springs
-/// turn the body with ω_rot² ≈ (z/2)·kt·r²·2/I; its dampers decay at γ ≈ (z/2)(γn + γt). Checked against the
-/// measured limit of a damped triangular lattice with the paper's parameters (docs/integrators.md): the
-/// estimate is ~10 % below it for gear5 (0.0046 t_s against 0.0051 t_s).
+/// Estimates for a packing whose bodies have up to `coordination` contacts z (6 in a Voronoi packing). For
+/// each free body (mass m, inertia I, bounding radius r) the fastest modes move it against its neighbours:
+///   translation  ω² ≈ z(kn + kt)/m,            γ ≈ (z/2)(γn + γt)
+///   rotation     ω² ≈ z(kn + kt)·r²/I,         γ ≈ (z/2)(γn + γt)·m·r²/I
+/// (contacts at distance ≤ r from the centroid, effective mass m/2). The rotational damping term is the one
+/// that binds in Voronoi packings with the paper's damping: light, elongated polygons whose contacts sit far
+/// from their centroid. Measured on 10×10 packings with gear5 and t_s = 1: unstable at 0.003–0.004, stable
+/// at 0.002 (docs/energy.md); the estimate gives 0.0008 there, because the bounding radius overstates the
+/// real lever arms: conservative by ~2.5×. dt_critical divides the integrator's measured stability interval
+/// (integrate::stability_limits) by the largest rate.
 template <class Integrator, class S>
 time_step_advice<S> advise_time_step(body_store<S> const& bodies, std::vector<S> const& radii,
                                      contact_rates<S> const& rates, S coordination = S(6)) {
@@ -48,16 +52,18 @@ time_step_advice<S> advise_time_step(body_store<S> const& bodies, std::vector<S>
     throw invalid_argument(polygrain::detail::concat("advise_time_step: rates must be >= 0 and coordination > 0, got kn = ",
                                                      rates.kn, ", kt = ", rates.kt, ", gamma_n = ", rates.gamma_n,
                                                      ", gamma_t = ", rates.gamma_t, ", z = ", coordination));
-  S omega2 = 0;
+  S omega2 = 0, gamma = 0;
+  S const k = rates.kn + rates.kt, g = coordination / 2 * (rates.gamma_n + rates.gamma_t);
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     if (bodies.inv_mass[i] == 0) continue;
     S const r = i < radii.size() ? radii[i] : S(0);
-    omega2 = std::max(omega2, coordination * (rates.kn + rates.kt) * bodies.inv_mass[i]);
-    omega2 = std::max(omega2, coordination * rates.kt * r * r * bodies.inv_inertia[i]);
+    S const lever = bodies.inv_inertia[i] > 0 ? bodies.mass[i] * r * r * bodies.inv_inertia[i] : S(0);  // m r²/I
+    omega2 = std::max(omega2, coordination * k * bodies.inv_mass[i] * std::max(S(1), lever));
+    gamma = std::max(gamma, g * std::max(S(1), lever));
   }
   time_step_advice<S> a;
   a.omega_max = std::sqrt(omega2);
-  a.gamma_max = coordination / 2 * (rates.gamma_n + rates.gamma_t);
+  a.gamma_max = gamma;
   using limits = integrate::stability_limits<Integrator>;
   S const by_stiffness = a.omega_max > 0 ? S(limits::omega_dt) / a.omega_max : S(INFINITY);
   S const by_damping = a.gamma_max > 0 ? S(limits::gamma_dt) / a.gamma_max : S(INFINITY);

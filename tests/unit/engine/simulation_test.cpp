@@ -38,9 +38,11 @@ engine::scene<S> two_squares(S gap_fraction, S y_offset) {
   return engine::make_scene(std::move(p), S(1));
 }
 
-// gear5 with the paper's damping (γn·t_s = 10) needs dt ≤ 0.005 t_s in a packing (docs/integrators.md): the
-// damping of a body's ~6 contacts adds up. The tests use t_s = 1 and dt = 0.004.
-constexpr double dt_packing = 0.004;
+// gear5 with the paper's damping (γn·t_s = 10) needs dt ≤ ~0.002 t_s in a Voronoi packing: the damping of a
+// body's contacts adds up, most of all on the rotation of light elongated polygons (docs/integrators.md,
+// docs/energy.md). The tests use t_s = 1 and dt = 0.0015 (stable: measured limit 0.003; the advisor's
+// conservative estimate is 0.0008).
+constexpr double dt_packing = 0.0015;
 
 // A 10 × 10 Voronoi sample, slightly shrunk towards its centre so that it starts compressed, with random
 // velocities: a busy, seeded scene of 100 polygons.
@@ -226,8 +228,8 @@ TEST_CASE("engine: determinism hash of a seeded 100-polygon packing", "[engine][
   std::printf("determinism: double %016llx float %016llx\n", (unsigned long long)engine::state_hash(d.bodies()),
               (unsigned long long)engine::state_hash(f.bodies()));
   CHECK(max_contacts > 200);
-  CHECK(engine::state_hash(d.bodies()) == 0xdeb1410c32c3c95eull);
-  CHECK(engine::state_hash(f.bodies()) == 0x6afa443bff15e3adull);
+  CHECK(engine::state_hash(d.bodies()) == 0x42546f046301f1acull);
+  CHECK(engine::state_hash(f.bodies()) == 0x809e2b5154e5917eull);
 }
 
 TEST_CASE("engine: invalid time steps and blow-ups are reported", "[engine]") {
@@ -235,14 +237,17 @@ TEST_CASE("engine: invalid time steps and blow-ups are reported", "[engine]") {
   REQUIRE_THROWS_WITH(sim.step(0.0), Contains("dt must be finite and > 0, got 0"));
   REQUIRE_THROWS_WITH(sim.step(std::nan("")), Contains("dt must be finite"));
   REQUIRE_THROWS_WITH(sim.step(-1.0), Contains("got -1"));
-  // The advisor: gear5 with the paper's damping is damping-bound at ~0.0046 t_s, below the paper's 0.01 t_s.
+  // The advisor: gear5 with the paper's damping is damping-bound, far below the paper's 0.01 t_s: at most the
+  // translational estimate 0.163/36 = 0.0045, less where rotation binds (0.0008 here, conservative: the
+  // measured limit of such packings is 0.003).
   auto const advice = sim.advise_time_step(engine::rates_of(sim.law()));
   INFO(advice.summary());
   CHECK(advice.damping_bound);
-  CHECK(advice.dt_critical == Approx(0.163 / 36));
+  CHECK(advice.dt_critical <= 0.163 / 36);
+  CHECK(advice.dt_critical > 0.0005);
   sim.set_time_step_limit(advice.dt_critical);
-  REQUIRE_THROWS_WITH(sim.step(0.01), Contains("dt = 0.01 exceeds the stability limit 0.0045"));
-  sim.step(dt_packing);  // 0.004 is fine
+  REQUIRE_THROWS_WITH(sim.step(0.01), Contains("dt = 0.01 exceeds the stability limit 0.000"));
+  sim.step(advice.dt_critical);
   // A non-finite state (here injected; in practice a diverging run) stops the step with the body and the step
   // named, instead of propagating NaNs. (An unstable gear5 packing at dt = 0.1 mostly flies apart instead.)
   paper_sim<double> wild(busy_packing<double>(2), unit_paper_law<double>());
