@@ -17,3 +17,10 @@ add_executable(polygrain_bench_integrators integrators_bench.cpp)
 target_link_libraries(polygrain_bench_integrators PRIVATE polygrain::polygrain)
 polygrain_set_warnings(polygrain_bench_integrators)
 target_compile_options(polygrain_bench_integrators PRIVATE "$<$<NOT:$<CONFIG:Release>>:-O3;-DNDEBUG>")
+
+# Whole engine: particle-steps per second of simulation<paper_law, gear5> on dense Voronoi packings (20×20,
+# 63×63, 200×200) with a per-stage breakdown (world vertices, broad, narrow, law, contact table, integrator).
+add_executable(polygrain_bench_simulation simulation_bench.cpp)
+target_link_libraries(polygrain_bench_simulation PRIVATE polygrain::polygrain)
+polygrain_set_warnings(polygrain_bench_simulation)
+target_compile_options(polygrain_bench_simulation PRIVATE "$<$<NOT:$<CONFIG:Release>>:-O3;-DNDEBUG>")
