@@ -158,4 +158,23 @@ double stability_limit(double zeta, bool pure_drag, long steps, double s_max = 4
   return lo;
 }
 
+/// A fixed body (inverse mass and inertia 0) ignores forces; a moving one keeps its prescribed velocities.
+/// Runs 640 steps of 1/64 under bogus forces; returns the final bodies for the caller's CHECKs.
+template <class I>
+bodies_t run_fixed_bodies_under_bogus_forces() {
+  bodies_t b;
+  b.add({1, 2}, 0.5, 0, 0, 0);
+  b.add({0, 0}, 0, 0, 0, 0);
+  b.v[1] = {0.25, -0.5};
+  b.omega[1] = 0.125;
+  driver<I> drv(b);
+  auto bogus = [](bodies_t& s) {
+    s.clear_forces();
+    for (std::size_t i = 0; i < s.size(); ++i) s.f[i] = {3, -7}, s.tau[i] = 11;
+  };
+  drv.start(bogus, 1.0 / 64);
+  for (int k = 0; k < 640; ++k) drv.step(bogus, 1.0 / 64);
+  return drv.bodies;
+}
+
 }  // namespace itest

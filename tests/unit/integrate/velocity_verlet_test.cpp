@@ -97,19 +97,7 @@ TEST_CASE("velocity_verlet: stability limits", "[integrate][verlet][stability]")
 }
 
 TEST_CASE("velocity_verlet: fixed bodies keep their prescribed motion", "[integrate][verlet]") {
-  itest::bodies_t b;
-  b.add({1, 2}, 0.5, 0, 0, 0);
-  b.add({0, 0}, 0, 0, 0, 0);
-  b.v[1] = {0.25, -0.5};
-  b.omega[1] = 0.125;
-  itest::driver<predicted> drv(b);
-  auto bogus = [](itest::bodies_t& s) {
-    s.clear_forces();
-    for (std::size_t i = 0; i < s.size(); ++i) s.f[i] = {3, -7}, s.tau[i] = 11;
-  };
-  drv.start(bogus, 1.0 / 64);
-  for (int k = 0; k < 640; ++k) drv.step(bogus, 1.0 / 64);
-  auto const& s = drv.bodies;
+  auto const s = itest::run_fixed_bodies_under_bogus_forces<predicted>();
   CHECK((s.x[0].x() == 1 && s.x[0].y() == 2 && s.theta[0] == 0.5 && s.v[0].isZero(0) && s.omega[0] == 0));
   CHECK((s.v[1].x() == 0.25 && s.v[1].y() == -0.5 && s.omega[1] == 0.125));
   CHECK((s.x[1].x() == 2.5 && s.x[1].y() == -5 && s.theta[1] == 1.25));  // exact in binary
