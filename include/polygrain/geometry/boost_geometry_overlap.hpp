@@ -57,7 +57,7 @@ struct boost_geometry_overlap {
   ///     i.e. ∂P switches there from ∂b to ∂a, iff cross(d_b, d_a) > 0 (a's edge heads into b).
   ///  3. P is convex and its centroid is interior, so the crossings, which lie on ∂P, are ordered CCW along ∂P
   ///     by their polar angle about the centroid; the list is rotated to start at an entry.
-  ///  4. Second moments of P by detail::compute_area_moments on Boost's ring (Boost has none), then the
+  ///  4. Second moments of P by detail::compute_overlap_moments (as the clipper) on Boost's ring (Boost has none), then the
   ///     contact line by the same detail::assign_contact_line as convex_clipper.
   /// Area and centroid come from Boost (not from compute_area_moments on the same ring) so that the quantities
   /// the differential test compares are computed by independent code; the moments only feed the contact-line
@@ -135,7 +135,7 @@ std::optional<overlap<S>> boost_geometry_overlap::operator()(vec2<S> const* a_wo
   }
 
   // 4. Moments and the contact line.
-  detail::area_moments<S> m = detail::compute_area_moments(ring.data(), ring.size());
+  detail::area_moments<S> m = detail::compute_overlap_moments(ring.data(), ring.size());
   m.area = area;
   m.centroid = centroid;
   o.area = area;

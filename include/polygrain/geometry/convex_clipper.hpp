@@ -347,7 +347,7 @@ clip_status convex_clip(vec2<S> const* a_world, std::size_t na, vec2<S> const* b
   if (np < 3) return clip_status::disjoint;  // cannot happen for valid input; keeps flow analysis happy
   point_type const pivot = poly[0];
   for (std::size_t k = 0; k < np; ++k) poly[k] -= pivot;
-  auto const m = compute_area_moments(poly, np);
+  auto const m = compute_overlap_moments(poly, np);
   if (!(m.area > 0)) return clip_status::disjoint;
   o.area = m.area;
   o.centroid = origin + (pivot + m.centroid);
