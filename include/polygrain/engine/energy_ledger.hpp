@@ -39,8 +39,8 @@ namespace polygrain::engine {
 /// does not need the law's history type.
 ///
 /// The reference is the first observation: call observe() right after the first step (or any step) and then
-/// after every step; a skipped step is an error. Gravity cannot be read from a simulation: mirror
-/// simulation::set_gravity() with set_gravity().
+/// after every step; a skipped step is an error. Gravity is read from simulation::gravity() at the first
+/// observation (set_gravity() is for fields applied some other way, e.g. by a driver).
 template <class S = double>
 class energy_ledger {
  public:
@@ -55,8 +55,8 @@ class energy_ledger {
       throw invalid_argument(polygrain::detail::concat("energy_ledger: kt must be finite and >= 0, got ", m_kt));
   }
 
-  /// The uniform field of simulation::set_gravity (the simulation has no getter for it). Before the first
-  /// observation only: its work is booked as −ΔΦ from the first observed positions.
+  /// A uniform field not set through simulation::set_gravity (which the ledger reads by itself). Before the
+  /// first observation only: its work is booked as −ΔΦ from the first observed positions.
   void set_gravity(point_type const& g) {
     if (!g.allFinite()) throw invalid_argument("energy_ledger::set_gravity: the field must be finite");
     if (m_observations > 0)
@@ -79,6 +79,7 @@ class energy_ledger {
       throw invalid_argument(polygrain::detail::concat(
           "energy_ledger::observe: expected an observation after every step: the last one was after step ",
           m_last_step, ", this one after step ", steps));
+    if (m_observations == 0 && sim.gravity()) m_gravity += *sim.gravity();
     auto const& b = sim.bodies();
     auto const& contacts = sim.contacts();
 

@@ -184,13 +184,13 @@ TEST_CASE("energy_ledger: boundary work of a prescribed body and the work of gra
     sim_type sim(sc, contact::make_paper_law(1.0, 0.33, 0.25, 0.5, 0.0, 1e-9));
     vec2<double> const g(0, -0.1);
     sim.set_gravity(g);
-    engine::energy_ledger<double> ledger(engine::rates_of(sim.law()));
-    ledger.set_gravity(g);
+    engine::energy_ledger<double> ledger(engine::rates_of(sim.law()));  // reads sim.gravity() itself
     double const y0 = sim.bodies().x[1].y();
     for (int k = 0; k < 800; ++k) {
       sim.step(0.01);
       ledger.observe(sim, 0.01);
       if (k == 0) REQUIRE_THROWS_WITH(ledger.set_gravity(g), Contains("before the first observation"));
+      if (k == 0) CHECK(ledger.gravity_work() == 0);  // the reference state
     }
     CAPTURE(ledger.gravity_work(), ledger.viscous_dissipation(), ledger.imbalance());
     REQUIRE(sim.bodies().x[1].y() < 1.0 + 0.5);  // it landed
