@@ -328,6 +328,7 @@ class simulation {
     find_candidate_pairs();
     find_contacts();
     m_table.update(m_keys);
+    m_bodies.clear_forces();
     apply_contact_laws(dt);
     apply_body_forces();
     if constexpr (detail::has_add_forces<Boundary, simulation>::value) m_boundary.add_forces(*this);
@@ -375,7 +376,6 @@ class simulation {
   // Every contact through the law, and the forces and torques on both bodies: force on i F = −fn n̂ − ft t̂ at
   // x_c, torque ℓ_i × F; on j the opposite force, torque ℓ_j × (−F).
   void apply_contact_laws(S dt) {
-    m_bodies.clear_forces();
     for (std::size_t c = 0; c < m_contacts.size(); ++c) {
       auto& r = m_contacts[c];
       std::uint32_t const i = contact::first_of(r.key), j = contact::second_of(r.key);
