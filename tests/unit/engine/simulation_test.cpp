@@ -255,3 +255,24 @@ TEST_CASE("engine: invalid time steps and blow-ups are reported", "[engine]") {
   wild.bodies().v[17].x() = std::nan("");
   REQUIRE_THROWS_WITH(wild.step(dt_packing), Contains("body 17 reached a non-finite state at step 4"));
 }
+
+TEST_CASE("engine: float, double and long double runs agree within their precision", "[engine]") {
+  auto run = [](auto zero) {
+    using S = decltype(zero);
+    auto sc = busy_packing<S>(3);
+    polygrain::simulation<contact::paper_law<S>, integrate::gear5<S>> sim(sc, unit_paper_law<S>());
+    sim.run(S(dt_packing), 200);
+    std::vector<double> x;
+    for (std::size_t i = 0; i < sim.size(); ++i) x.push_back(double(sim.bodies().x[i].x()));
+    return x;
+  };
+  auto const f = run(0.0f), d = run(0.0), l = run(0.0L);
+  double worst_f = 0, worst_l = 0;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    worst_f = std::max(worst_f, std::abs(f[i] - d[i]));
+    worst_l = std::max(worst_l, std::abs(l[i] - d[i]));
+  }
+  CAPTURE(worst_f, worst_l);
+  CHECK(worst_f < 1e-4);   // float: ~1e-6 of the 10-cell sample
+  CHECK(worst_l < 1e-11);  // long double agrees with double to double's round-off, amplified by the dynamics
+}
