@@ -157,7 +157,7 @@ int main(int argc, char** argv) {
   }
   polygrain::simulation<law_type, polygrain::integrate::gear5<double>> sim(std::move(scene), law);
   sim.set_gravity({0, -g});
-  double const dt = 0.004;  // gear5 with damping: ≤ ~0.0045 of the contact time (docs/integrators.md)
+  double const dt = 0.004;  // stable for this law (the pile settles); the paper's law needs ≤ 0.002 (docs/engine.md)
   double const t_end = opt.paper() ? 600 : 200;
   std::size_t const steps = std::size_t(t_end / dt);
   double weight = 0;

@@ -77,7 +77,7 @@ struct result {
 result measure(int n, std::size_t steps, int repeats) {
   result res;
   res.n = n;
-  double const dt = 0.004;  // gear5 under the paper's damping: stable below ~0.0045 t_s (docs/integrators.md)
+  double const dt = 0.004;  // 200 steps from a fixed state: short enough to stay bounded; the cost per step does not depend on dt
   sim_t start(compressed_packing(n, 1), unit_paper_law());
   start.run(dt, 5);  // warm-up: initialisation, first broad-phase build
   // Every repeat restarts from the same compressed state: a free packing relaxes, and a longer run would
