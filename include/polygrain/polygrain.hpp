@@ -44,6 +44,13 @@
 #include "polygrain/integrate/symplectic_euler.hpp"
 #include "polygrain/integrate/velocity_verlet.hpp"
 
+#include "polygrain/analysis/bagi_strain.hpp"
+#include "polygrain/analysis/boundary_stress.hpp"
+#include "polygrain/analysis/contact_statistics.hpp"
+#include "polygrain/analysis/contact_stress.hpp"
+#include "polygrain/analysis/rigid_point_displacement.hpp"
+#include "polygrain/analysis/strain_vector.hpp"
+
 #include "polygrain/boundary/none.hpp"
 #include "polygrain/engine/checkpoint.hpp"
 #include "polygrain/engine/contact_record.hpp"

@@ -9,11 +9,11 @@ namespace polygrain::contact {
 
 template <class S>
 struct contact_geometry {
-  vec2<S> normal{};    ///< n̂: unit, ⟂ the contact line, oriented from body i towards body j
-  vec2<S> tangent{};   ///< t̂ = ẑ × n̂
-  vec2<S> point{};     ///< x_c: centroid of the overlap, where the force acts
-  vec2<S> branch_i{};  ///< ℓ_i = x_c − x_i
-  vec2<S> branch_j{};  ///< ℓ_j = x_c − x_j
+  vec2<S> normal = vec2<S>::Zero();  ///< n̂: unit, ⟂ the contact line, oriented from body i towards body j
+  vec2<S> tangent = vec2<S>::Zero();  ///< t̂ = ẑ × n̂
+  vec2<S> point = vec2<S>::Zero();  ///< x_c: centroid of the overlap, where the force acts
+  vec2<S> branch_i = vec2<S>::Zero();  ///< ℓ_i = x_c − x_i
+  vec2<S> branch_j = vec2<S>::Zero();  ///< ℓ_j = x_c − x_j
   S area{};            ///< overlap area A > 0
   S length{};          ///< L_c = |C| (with the contact-line fallbacks of docs/geometry.md), > 0
 };

@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: MIT
+// boundary_stress: a closed CCW contour of random shape loaded by the principal stresses returns diag(σ1, σ3)
+// to round-off; the sign convention (compression positive) and the input checks.
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "catch.hpp"
+#include "polygrain/analysis/boundary_stress.hpp"
+#include "polygrain/core/error.hpp"
+#include "polygrain/core/random.hpp"
+
+using polygrain::vec2;
+using polygrain::analysis::boundary_stress;
+using v2 = vec2<double>;
+
+namespace {
+// A random star-shaped (generally non-convex) polygon, CCW, shifted away from the origin.
+std::vector<v2> random_star(std::mt19937_64& rng, int n) {
+  std::vector<v2> p;
+  double const two_pi = 6.283185307179586;
+  v2 const centre(3 * polygrain::uniform01(rng) - 1, 5 * polygrain::uniform01(rng) + 2);
+  for (int k = 0; k < n; ++k) {
+    double const a = two_pi * (k + 0.8 * polygrain::uniform01(rng)) / n;
+    double const r = 0.5 + 2 * polygrain::uniform01(rng);
+    p.push_back(centre + r * v2(std::cos(a), std::sin(a)));
+  }
+  return p;
+}
+double shoelace(std::vector<v2> const& p) {
+  double a = 0;
+  for (std::size_t k = 0; k < p.size(); ++k) a += polygrain::cross(p[k], p[(k + 1) % p.size()]);
+  return a / 2;
+}
+}  // namespace
+
+TEST_CASE("analysis: boundary stress of a principal-stress load is diag(σ1, σ3) on any contour", "[analysis]") {
+  std::mt19937_64 rng(20240611);
+  for (int trial = 0; trial < 50; ++trial) {
+    auto const poly = random_star(rng, 5 + trial % 40);
+    double const s1 = 1e5 * (4 * polygrain::uniform01(rng) - 1), s3 = 1e5 * (4 * polygrain::uniform01(rng) - 1);
+    std::vector<v2> mid, force;
+    for (std::size_t k = 0; k < poly.size(); ++k) {
+      v2 const a = poly[k], b = poly[(k + 1) % poly.size()];
+      v2 const d = b - a;
+      mid.push_back((a + b) / 2);
+      force.push_back(v2(-s1 * d.y(), s3 * d.x()));  // compressive pressure on a CCW contour (Eq. fbound)
+    }
+    auto const sigma = boundary_stress(mid, force, shoelace(poly));
+    double const tol = 1e-11 * (std::abs(s1) + std::abs(s3));
+    CAPTURE(trial, s1, s3, sigma);
+    CHECK(std::abs(sigma(0, 0) - s1) < tol);
+    CHECK(std::abs(sigma(1, 1) - s3) < tol);
+    CHECK(std::abs(sigma(0, 1)) < tol);
+    CHECK(std::abs(sigma(1, 0)) < tol);
+  }
+}
+
+TEST_CASE("analysis: boundary stress is compression positive on a unit square", "[analysis]") {
+  // Square [0,1]², CCW; a pressure P pushes every side inwards: σ = diag(P, P).
+  double const P = 3;
+  std::vector<v2> const mid = {v2(0.5, 0), v2(1, 0.5), v2(0.5, 1), v2(0, 0.5)};
+  std::vector<v2> const f = {v2(0, P), v2(-P, 0), v2(0, -P), v2(P, 0)};
+  auto const sigma = boundary_stress(mid, f, 1.0);
+  CHECK(sigma(0, 0) == Approx(P));
+  CHECK(sigma(1, 1) == Approx(P));
+  CHECK(sigma(0, 1) == 0);
+  CHECK(sigma(1, 0) == 0);
+  // Outward pulls (tension) come out negative.
+  std::vector<v2> pull;
+  for (auto const& x : f) pull.push_back(-x);
+  CHECK(boundary_stress(mid, pull, 1.0)(0, 0) == Approx(-P));
+}
+
+TEST_CASE("analysis: boundary stress rejects mismatched inputs and a bad area", "[analysis]") {
+  std::vector<v2> const mid = {v2(0, 0), v2(1, 0)};
+  std::vector<v2> const f = {v2(0, 1)};
+  REQUIRE_THROWS_AS(boundary_stress(mid, f, 1.0), polygrain::invalid_argument);
+  REQUIRE_THROWS_WITH(boundary_stress(mid, mid, 0.0), Catch::Matchers::Contains("got 0"));
+  REQUIRE_THROWS_AS(boundary_stress(mid, mid, std::nan("")), polygrain::invalid_argument);
+}
