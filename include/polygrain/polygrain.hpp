@@ -51,6 +51,7 @@
 #include "polygrain/analysis/rigid_point_displacement.hpp"
 #include "polygrain/analysis/strain_vector.hpp"
 
+#include "polygrain/boundary/external_contour.hpp"
 #include "polygrain/boundary/none.hpp"
 #include "polygrain/engine/checkpoint.hpp"
 #include "polygrain/engine/contact_record.hpp"

@@ -1,0 +1,254 @@
+// SPDX-License-Identifier: MIT
+// external_contour<S> and compute_external_contour(): the outer boundary of the union of the polygons as a closed
+// counter-clockwise loop of pieces of polygon edges, each owned by one polygon (targets §1.5, default algorithm).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <utility>
+#include <vector>
+
+#include "polygrain/core/error.hpp"
+#include "polygrain/core/vec2.hpp"
+#include "polygrain/detail/format.hpp"
+
+namespace polygrain::boundary {
+
+/// Matching tolerance of compute_external_contour(), relative to the length scale ℓ = sqrt(Σ A_i / N) (the mean
+/// polygon size; for a Voronoi sample the lattice spacing). Two piece endpoints closer than contour_tolerance·ℓ
+/// are the same point; two edges whose ends both lie within contour_tolerance·ℓ of each other's line are
+/// collinear; exposed pieces shorter than contour_tolerance·ℓ are dropped. 1e-9 is ~10⁶ ulps at unit scale: far
+/// above the round-off of coincident Voronoi edges (~1e-15 ℓ) and of edge-edge crossings, far below any genuine
+/// contour feature (the shortest Voronoi edge of a 40×40 tessellation is ~1e-6 ℓ).
+inline constexpr double contour_tolerance = 1e-9;
+
+/// The external contour of a set of polygons. segments are in traversal order: segments[k].to == segments[k+1].from
+/// (within the tolerance), the last ends where the first starts, and the enclosed area is positive (CCW).
+template <class S = double>
+struct external_contour {
+  using scalar_type = S;
+
+  /// A piece of edge `edge` (from vertex `edge` to vertex `edge + 1`) of polygon `owner`.
+  struct segment {
+    vec2<S> from, to;
+    std::size_t owner{};
+    std::size_t edge{};
+  };
+
+  std::vector<segment> segments;
+  S area{};                         ///< signed area enclosed by the loop (> 0: it is CCW)
+  std::size_t loop_count{};         ///< closed loops found: 1 + the pores (inner loops) + detached islands
+  bool topology_changed{};          ///< the set of (owner, edge) differs from the `previous` contour's
+  std::size_t topology_changes{};   ///< previous->topology_changes + topology_changed (a counter to log)
+
+  std::size_t size() const noexcept { return segments.size(); }
+};
+
+namespace detail {
+
+// Signed distance (positive inside) of p from the line of the CCW edge a → b of length len.
+template <class S>
+S edge_distance(vec2<S> const& a, vec2<S> const& b, S len, vec2<S> const& p) {
+  return cross(vec2<S>(b - a), vec2<S>(p - a)) / len;
+}
+
+// The owner-edge key of a contour, sorted: two contours with the same key have the same topology.
+template <class S>
+std::vector<std::pair<std::size_t, std::size_t>> contour_key(external_contour<S> const& c) {
+  std::vector<std::pair<std::size_t, std::size_t>> key;
+  key.reserve(c.segments.size());
+  for (auto const& s : c.segments) key.emplace_back(s.owner, s.edge);
+  std::sort(key.begin(), key.end());
+  key.erase(std::unique(key.begin(), key.end()), key.end());
+  return key;
+}
+
+}  // namespace detail
+
+/// The external contour of bodies 0 … count−1. `vertices(i)` returns body i's world vertices, convex and CCW, as
+/// any range of vec2<S> (e.g. simulation::world_vertices(i), polygon<S>::world_vertices()). `pairs` lists the
+/// candidate overlapping pairs (i, j), i ≠ j, in any order (a broad phase's output, or all pairs for small N); a
+/// pair that does not overlap is harmless, a missing overlapping pair leaves the hidden edge exposed.
+///
+/// Algorithm (targets §1.5): for each edge of each polygon i, remove the parts lying strictly inside any paired
+/// polygon j. A point on an edge of j whose outward normal is opposite to that of i's edge (a shared edge of a
+/// zero-void tiling, coincident to round-off) also counts as inside: the union covers both sides of it. Where the
+/// edges of i and j are collinear with the same orientation, the copy of the lower index is kept. The exposed
+/// pieces keep their owner's CCW direction, so the union lies on their left; they are chained into loops by matching
+/// each piece's end with the nearest unused piece start within the tolerance. The loop with the largest |signed
+/// area| is the external contour (oriented CCW); the others (pores, islands) are only counted in loop_count.
+/// With `previous`, the topology (the set of owner-edge pairs) is compared and the change counter carried on.
+/// At a pinch point (two exposed starts within the tolerance of one end) the nearer start wins; S is explicit:
+/// compute_external_contour<double>([&](std::size_t i) { return sim.world_vertices(i); }, n, pairs).
+///
+/// Throws invalid_argument for count = 0, a body with fewer than 3 vertices or non-finite ones, a pair index out of
+/// range or i = j; numerical_error when no piece is exposed or a chain of pieces cannot be closed.
+template <class S, class VertexFn>
+external_contour<S> compute_external_contour(VertexFn&& vertices, std::size_t count,
+                                             std::vector<std::pair<std::size_t, std::size_t>> const& pairs,
+                                             external_contour<S> const* previous = nullptr) {
+  using polygrain::detail::concat;
+  using point = vec2<S>;
+  if (count == 0) throw invalid_argument("compute_external_contour: body count is 0; expected at least one body");
+
+  // Flat copy of the vertices (the callable may return by value).
+  std::vector<point> flat;
+  std::vector<std::size_t> first(count + 1, 0);
+  S total_area = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    first[i] = flat.size();
+    for (auto const& v : vertices(i)) {
+      if (!std::isfinite(v.x()) || !std::isfinite(v.y()))
+        throw invalid_argument(concat("compute_external_contour: body ", i, " has a non-finite vertex (", v.x(), ", ",
+                                      v.y(), "); expected finite coordinates"));
+      flat.push_back(point(v.x(), v.y()));
+    }
+    std::size_t const n = flat.size() - first[i];
+    if (n < 3)
+      throw invalid_argument(
+          concat("compute_external_contour: body ", i, " has ", n, " vertices; expected a polygon of at least 3"));
+    S a = 0;
+    for (std::size_t k = 0; k < n; ++k)
+      a += cross(point(flat[first[i] + k] - flat[first[i]]), point(flat[first[i] + (k + 1) % n] - flat[first[i]]));
+    if (!(a > 0))
+      throw invalid_argument(concat("compute_external_contour: body ", i, " has signed area ", a / 2,
+                                    "; expected a counter-clockwise polygon of positive area"));
+    total_area += a / 2;
+  }
+  first[count] = flat.size();
+  S const tol = S(contour_tolerance) * std::sqrt(total_area / S(count));
+
+  std::vector<std::vector<std::size_t>> adjacent(count);
+  for (auto const& [i, j] : pairs) {
+    if (i >= count || j >= count || i == j)
+      throw invalid_argument(concat("compute_external_contour: pair (", i, ", ", j, ") is invalid for ", count,
+                                    " bodies; expected two different indices below ", count));
+    adjacent[i].push_back(j);
+    adjacent[j].push_back(i);
+  }
+
+  using segment = typename external_contour<S>::segment;
+  std::vector<segment> pieces;
+  std::vector<std::pair<S, S>> removed;  // open parameter intervals of the current edge inside some polygon
+  for (std::size_t i = 0; i < count; ++i) {
+    std::size_t const ni = first[i + 1] - first[i];
+    std::sort(adjacent[i].begin(), adjacent[i].end());
+    adjacent[i].erase(std::unique(adjacent[i].begin(), adjacent[i].end()), adjacent[i].end());
+    for (std::size_t e = 0; e < ni; ++e) {
+      point const a = flat[first[i] + e], b = flat[first[i] + (e + 1) % ni];
+      point const u = b - a;
+      S const len = u.norm();
+      if (!(len > tol)) continue;  // a degenerate edge exposes nothing
+      removed.clear();
+      for (std::size_t j : adjacent[i]) {
+        std::size_t const nj = first[j + 1] - first[j];
+        S lo = 0, hi = 1;
+        for (std::size_t k = 0; k < nj && lo < hi; ++k) {
+          point const p = flat[first[j] + k], q = flat[first[j] + (k + 1) % nj];
+          S const lk = (q - p).norm();
+          if (!(lk > 0)) continue;
+          S const d0 = detail::edge_distance(p, q, lk, a), d1 = detail::edge_distance(p, q, lk, b);
+          if (std::abs(d0) <= tol && std::abs(d1) <= tol) {
+            // Collinear edges: opposite orientation = a shared edge, covered on both sides (no constraint);
+            // same orientation = duplicated boundary, kept once (by the lower index).
+            if (u.dot(q - p) < 0 || j < i) continue;
+            hi = lo;
+            break;
+          }
+          // Strictly inside: d0 + t (d1 − d0) > 0; transversal crossings need no tolerance (slivers are dropped).
+          S const slope = d1 - d0;
+          if (slope > 0)
+            lo = std::max(lo, -d0 / slope);
+          else if (slope < 0)
+            hi = std::min(hi, -d0 / slope);
+          else if (!(d0 > 0))
+            hi = lo;
+        }
+        if (hi > lo) removed.emplace_back(lo, hi);
+      }
+      std::sort(removed.begin(), removed.end());
+      S t = 0;
+      auto emit = [&](S t0, S t1) {
+        if ((t1 - t0) * len >= tol) pieces.push_back({a + t0 * u, t1 >= 1 ? b : point(a + t1 * u), i, e});
+      };
+      for (auto const& [r0, r1] : removed) {
+        if (r0 > t) emit(t, r0);
+        t = std::max(t, r1);
+      }
+      if (t < 1) emit(t, S(1));
+    }
+  }
+  if (pieces.empty())
+    throw numerical_error(concat("compute_external_contour: no edge of the ", count,
+                                 " bodies is exposed (every edge lies inside another body); no closed loop exists"));
+
+  // Chain: piece starts sorted by x, each end matched with the nearest unused start within tol.
+  std::size_t const np = pieces.size();
+  std::vector<std::size_t> by_x(np);
+  for (std::size_t k = 0; k < np; ++k) by_x[k] = k;
+  std::sort(by_x.begin(), by_x.end(),
+            [&](std::size_t l, std::size_t r) { return pieces[l].from.x() < pieces[r].from.x(); });
+  std::vector<bool> used(np, false);
+  auto next_of = [&](point const& end) {
+    auto it = std::lower_bound(by_x.begin(), by_x.end(), end.x() - tol,
+                               [&](std::size_t k, S x) { return pieces[k].from.x() < x; });
+    std::size_t best = np;
+    S best_d = std::numeric_limits<S>::infinity();
+    for (; it != by_x.end() && pieces[*it].from.x() <= end.x() + tol; ++it) {
+      S const d = (pieces[*it].from - end).norm();
+      if (d <= tol && d < best_d && !used[*it]) {
+        best = *it;
+        best_d = d;
+      }
+    }
+    return best;
+  };
+
+  external_contour<S> out;
+  S best_abs = -1;
+  std::vector<segment> loop;
+  for (std::size_t start = 0; start < np; ++start) {
+    if (used[start]) continue;
+    loop.clear();
+    std::size_t k = start;
+    used[k] = true;
+    loop.push_back(pieces[k]);
+    while (true) {
+      point const end = pieces[k].to;
+      if ((end - pieces[start].from).norm() <= tol && loop.size() >= 2) break;  // closed
+      std::size_t const nxt = next_of(end);
+      if (nxt == np)
+        throw numerical_error(concat("compute_external_contour: the chain of exposed edge pieces starting on body ",
+                                     pieces[start].owner, " edge ", pieces[start].edge, " breaks at (", end.x(), ", ",
+                                     end.y(), ") after ", loop.size(), " pieces (no unused piece starts within ", tol,
+                                     "); no closed loop can be formed"));
+      used[nxt] = true;
+      loop.push_back(pieces[nxt]);
+      k = nxt;
+    }
+    ++out.loop_count;
+    point const ref = loop.front().from;
+    S area2 = 0;
+    for (auto const& s : loop) area2 += cross(point(s.from - ref), point(s.to - ref));
+    if (std::abs(area2) / 2 > best_abs) {
+      best_abs = std::abs(area2) / 2;
+      out.area = area2 / 2;
+      out.segments = loop;
+    }
+  }
+  if (out.area < 0) {  // a union's outer loop is CCW already; reverse defensively so the load pushes inward
+    std::reverse(out.segments.begin(), out.segments.end());
+    for (auto& s : out.segments) std::swap(s.from, s.to);
+    out.area = -out.area;
+  }
+
+  if (previous != nullptr) {
+    out.topology_changed = detail::contour_key(*previous) != detail::contour_key(out);
+    out.topology_changes = previous->topology_changes + (out.topology_changed ? 1 : 0);
+  }
+  return out;
+}
+
+}  // namespace polygrain::boundary
