@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "catch.hpp"
+#include "support/random_contour.hpp"
 #include "polygrain/analysis/bagi_strain.hpp"
 #include "polygrain/analysis/rigid_point_displacement.hpp"
 #include "polygrain/core/error.hpp"
@@ -17,30 +18,12 @@ using polygrain::analysis::rigid_point_displacement;
 using v2 = vec2<double>;
 using m2 = Eigen::Matrix2d;
 
-namespace {
-std::vector<v2> random_star(std::mt19937_64& rng, int n) {
-  std::vector<v2> p;
-  double const two_pi = 6.283185307179586;
-  v2 const centre(4 * polygrain::uniform01(rng) - 2, 4 * polygrain::uniform01(rng) - 2);
-  for (int k = 0; k < n; ++k) {
-    double const a = two_pi * (k + 0.8 * polygrain::uniform01(rng)) / n;
-    double const r = 0.5 + 2 * polygrain::uniform01(rng);
-    p.push_back(centre + r * v2(std::cos(a), std::sin(a)));
-  }
-  return p;
-}
-double shoelace(std::vector<v2> const& p) {
-  double a = 0;
-  for (std::size_t k = 0; k < p.size(); ++k) a += polygrain::cross(p[k], p[(k + 1) % p.size()]);
-  return a / 2;
-}
-}  // namespace
 
 TEST_CASE("analysis: Bagi strain returns sym(G) for any affine field G·x + c", "[analysis]") {
   std::mt19937_64 rng(4242);
   auto u = [&] { return 2 * polygrain::uniform01(rng) - 1; };
   for (int trial = 0; trial < 50; ++trial) {
-    auto const poly = random_star(rng, 4 + trial % 30);
+    auto const poly = polygrain_test::random_star(rng, 4 + trial % 30, v2(-2, -2), v2(2, 2));
     m2 G;
     G << u(), u(), u(), u();
     G *= 1e-3;
@@ -51,7 +34,7 @@ TEST_CASE("analysis: Bagi strain returns sym(G) for any affine field G·x + c", 
       seg.push_back(b - a);
       du.push_back(G * ((a + b) / 2) + c);
     }
-    m2 const eps = bagi_strain(seg, du, shoelace(poly));
+    m2 const eps = bagi_strain(seg, du, polygrain_test::shoelace(poly));
     m2 const expected = (G + G.transpose()) / 2;
     CAPTURE(trial, G, eps);
     CHECK((eps - expected).cwiseAbs().maxCoeff() < 1e-14);
@@ -71,7 +54,7 @@ TEST_CASE("analysis: Bagi strain of a uniaxial stretch of the unit square, by ha
 
 TEST_CASE("analysis: Bagi strain of a rigidly moving contour, exact and linearised rotation", "[analysis]") {
   std::mt19937_64 rng(9);
-  auto const poly = random_star(rng, 12);
+  auto const poly = polygrain_test::random_star(rng, 12, v2(-2, -2), v2(2, 2));
   v2 centroid(0, 0);
   for (auto const& p : poly) centroid += p / double(poly.size());
   double const phi = 0.4;  // large, so that the second-order difference is far above round-off
@@ -84,7 +67,7 @@ TEST_CASE("analysis: Bagi strain of a rigidly moving contour, exact and linearis
     du.push_back(rigid_point_displacement(dx, phi, l));
     du_linear.push_back(dx + phi * polygrain::perp(l));
   }
-  double const A = shoelace(poly);
+  double const A = polygrain_test::shoelace(poly);
   // Exact rotation: G = R(φ) − I, whose symmetric part is (cos φ − 1)·I (small strain is not objective).
   m2 const exact = bagi_strain(seg, du, A);
   CHECK(std::abs(exact(0, 0) - (std::cos(phi) - 1)) < 1e-14);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "catch.hpp"
+#include "support/random_contour.hpp"
 #include "polygrain/analysis/boundary_stress.hpp"
 #include "polygrain/core/error.hpp"
 #include "polygrain/core/random.hpp"
@@ -14,30 +15,11 @@ using polygrain::vec2;
 using polygrain::analysis::boundary_stress;
 using v2 = vec2<double>;
 
-namespace {
-// A random star-shaped (generally non-convex) polygon, CCW, shifted away from the origin.
-std::vector<v2> random_star(std::mt19937_64& rng, int n) {
-  std::vector<v2> p;
-  double const two_pi = 6.283185307179586;
-  v2 const centre(3 * polygrain::uniform01(rng) - 1, 5 * polygrain::uniform01(rng) + 2);
-  for (int k = 0; k < n; ++k) {
-    double const a = two_pi * (k + 0.8 * polygrain::uniform01(rng)) / n;
-    double const r = 0.5 + 2 * polygrain::uniform01(rng);
-    p.push_back(centre + r * v2(std::cos(a), std::sin(a)));
-  }
-  return p;
-}
-double shoelace(std::vector<v2> const& p) {
-  double a = 0;
-  for (std::size_t k = 0; k < p.size(); ++k) a += polygrain::cross(p[k], p[(k + 1) % p.size()]);
-  return a / 2;
-}
-}  // namespace
 
 TEST_CASE("analysis: boundary stress of a principal-stress load is diag(σ1, σ3) on any contour", "[analysis]") {
   std::mt19937_64 rng(20240611);
   for (int trial = 0; trial < 50; ++trial) {
-    auto const poly = random_star(rng, 5 + trial % 40);
+    auto const poly = polygrain_test::random_star(rng, 5 + trial % 40, v2(-1, 2), v2(2, 7));
     double const s1 = 1e5 * (4 * polygrain::uniform01(rng) - 1), s3 = 1e5 * (4 * polygrain::uniform01(rng) - 1);
     std::vector<v2> mid, force;
     for (std::size_t k = 0; k < poly.size(); ++k) {
@@ -46,7 +28,7 @@ TEST_CASE("analysis: boundary stress of a principal-stress load is diag(σ1, σ3
       mid.push_back((a + b) / 2);
       force.push_back(v2(-s1 * d.y(), s3 * d.x()));  // compressive pressure on a CCW contour (Eq. fbound)
     }
-    auto const sigma = boundary_stress(mid, force, shoelace(poly));
+    auto const sigma = boundary_stress(mid, force, polygrain_test::shoelace(poly));
     double const tol = 1e-11 * (std::abs(s1) + std::abs(s3));
     CAPTURE(trial, s1, s3, sigma);
     CHECK(std::abs(sigma(0, 0) - s1) < tol);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "catch.hpp"
+#include "support/two_squares.hpp"
 #include "polygrain/contact/paper_law.hpp"
 #include "polygrain/engine/energy_ledger.hpp"
 #include "polygrain/engine/simulation.hpp"
@@ -24,16 +25,6 @@ using Catch::Matchers::Contains;
 namespace {
 
 using sim_type = polygrain::simulation<contact::paper_law<double>, integrate::gear5<double>>;
-
-// Two unit squares, the second `gap` to the right of the first and shifted up by `y_offset` (0: aligned, so the
-// overlap is a δ × 1 rectangle with A = δ, L_c = 1 and kn·A/L_c = kn·δ, a linear spring).
-engine::scene<double> two_squares(double gap, double y_offset) {
-  std::vector<geometry::polygon<double>> p;
-  p.emplace_back(std::vector<vec2<double>>{{0, 0}, {1, 0}, {1, 1}, {0, 1}});
-  double const x0 = 1 + gap;
-  p.emplace_back(std::vector<vec2<double>>{{x0, y_offset}, {x0 + 1, y_offset}, {x0 + 1, y_offset + 1}, {x0, y_offset + 1}});
-  return engine::make_scene(std::move(p), 1.0);
-}
 
 struct ledger_run {
   double imbalance;      // at the end
@@ -77,7 +68,7 @@ void print(char const* what, double dt, ledger_run const& r) {
 // The gap closes at t = gap/0.2; with gap = 0.016 that is t = 0.08, a step boundary for every dt used below.
 ledger_run square_collision(double dt, double gamma_n, double gap, double duration) {
   auto law = contact::make_paper_law(1.0, 0.33, 0.25, gamma_n, 0.0, 1e-9);
-  sim_type sim(two_squares(gap, 0.0), law);
+  sim_type sim(polygrain_test::two_squares(gap, 0.0), law);
   sim.bodies().v[0] = vec2<double>(0.1, 0);
   sim.bodies().v[1] = vec2<double>(-0.1, 0);
   return run_with_ledger(sim, dt, duration, [](sim_type&, engine::energy_ledger<double>&) {});
@@ -157,7 +148,7 @@ TEST_CASE("energy_ledger: measured imbalance of a damped frictional Voronoi pack
 
 TEST_CASE("energy_ledger: boundary work of a prescribed body and the work of gravity", "[engine][energy]") {
   SECTION("a prescribed square pushes a free one") {
-    auto sc = two_squares(0.01, 0.0);
+    auto sc = polygrain_test::two_squares(0.01, 0.0);
     auto& b = sc.bodies;
     b.mass[0] = b.inertia[0] = b.inv_mass[0] = b.inv_inertia[0] = 0;
     b.v[0] = vec2<double>(0.1, 0);
@@ -222,7 +213,7 @@ TEST_CASE("energy_ledger: misuse is reported", "[engine][energy]") {
                       Contains("kn must be finite and > 0, got 0"));
   REQUIRE_THROWS_WITH(engine::energy_ledger<double>(engine::contact_rates<double>{1.0, -1.0, 0.0, 0.0}),
                       Contains("kt must be finite and >= 0, got -1"));
-  sim_type sim(two_squares(0.01, 0.0), contact::make_paper_law(1.0, 0.33, 0.25, 0.5, 0.0, 1e-9));
+  sim_type sim(polygrain_test::two_squares(0.01, 0.0), contact::make_paper_law(1.0, 0.33, 0.25, 0.5, 0.0, 1e-9));
   engine::energy_ledger<double> ledger(engine::rates_of(sim.law()));
   sim.step(0.01);
   ledger.observe(sim, 0.01);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "catch.hpp"
+#include "support/two_squares.hpp"
 #include "polygrain/contact/frictionless_law.hpp"
 #include "polygrain/contact/paper_law.hpp"
 #include "polygrain/engine/checkpoint.hpp"
@@ -28,15 +29,6 @@ namespace integrate = polygrain::integrate;
 using Catch::Matchers::Contains;
 
 namespace {
-
-template <class S>
-engine::scene<S> two_squares(S gap_fraction, S y_offset) {
-  std::vector<geometry::polygon<S>> p;
-  p.emplace_back(std::vector<vec2<S>>{{0, 0}, {1, 0}, {1, 1}, {0, 1}});
-  S const x0 = 1 + gap_fraction;
-  p.emplace_back(std::vector<vec2<S>>{{x0, y_offset}, {x0 + 1, y_offset}, {x0 + 1, y_offset + 1}, {x0, y_offset + 1}});
-  return engine::make_scene(std::move(p), S(1));
-}
 
 // gear5 with the paper's damping (γn·t_s = 10) needs dt ≤ ~0.002 t_s in a Voronoi packing: the damping of a
 // body's contacts adds up, most of all on the rotation of light elongated polygons (docs/integrators.md,
@@ -95,7 +87,8 @@ TEST_CASE("engine: head-on collision of two squares matches the analytic restitu
   // ω0 = √(kn/m), ζ = γn/(2ω0), m = m_eff. (Offset squares would also spin: the force acts off-centre.)
   double const kn = 1e4, gamma_n = 20;
   auto law = contact::make_frictionless_law(kn, gamma_n, 1e-9);
-  polygrain::simulation<contact::frictionless_law<double>, integrate::gear5<double>> sim(two_squares(dt_packing, 0.0), law);
+  polygrain::simulation<contact::frictionless_law<double>, integrate::gear5<double>> sim(
+      polygrain_test::two_squares(0.01, 0.0), law);
   double const v0 = 0.1;
   sim.bodies().v[0] = vec2<double>(v0 / 2, 0);
   sim.bodies().v[1] = vec2<double>(-v0 / 2, 0);
