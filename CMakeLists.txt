@@ -18,6 +18,7 @@ option(POLYGRAIN_INSTALL "Generate polygrain's install rules" ${PROJECT_IS_TOP_L
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE) # Eigen3::Eigen
 find_package(Boost 1.74 REQUIRED)           # Boost::headers (Geometry is header-only)
+find_package(Threads REQUIRED)              # Threads::Threads (the probes' thread pool)
 
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/polygrain/version.hpp @ONLY)
 
@@ -28,7 +29,7 @@ target_include_directories(polygrain INTERFACE
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(polygrain INTERFACE cxx_std_17) # never warning flags on the exported target
-target_link_libraries(polygrain INTERFACE Eigen3::Eigen Boost::headers)
+target_link_libraries(polygrain INTERFACE Eigen3::Eigen Boost::headers Threads::Threads)
 
 if(POLYGRAIN_BUILD_TESTS OR POLYGRAIN_BUILD_EXAMPLES OR POLYGRAIN_BUILD_BENCHMARKS)
   include(${PROJECT_SOURCE_DIR}/cmake/polygrainWarnings.cmake)

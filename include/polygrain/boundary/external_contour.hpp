@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -24,6 +25,28 @@ namespace polygrain::boundary {
 /// contour feature (the shortest Voronoi edge of a 40×40 tessellation is ~1e-6 ℓ).
 inline constexpr double contour_tolerance = 1e-9;
 
+/// Membrane width of compute_external_contour(), relative to ℓ: two facing edges (opposite orientations, nearly
+/// parallel) whose ends all lie within contour_membrane_width·ℓ of each other's line count as one shared edge,
+/// covered on both sides, even where a gap has opened between them. Why: two neighbours of a zero-void packing
+/// that separate by a hair (from a relative rotation early in a compression) would otherwise open a crack in the
+/// union, and a line of such cracks splits the sample into islands, the largest of which was then loaded as if it
+/// were the sample. Targets §1.5 names "membrane" bridging as the alternative reading. Measured on 10×10 samples
+/// compressed to 160 kPa, seeds 1–6: 1e-5 ℓ (with bridging 1e-4 ℓ) keeps one contour for all; 1e-4 and 1e-3
+/// break chains for some seeds (short edges near a junction hidden; docs/protocol.md).
+inline constexpr double contour_membrane_width = 1e-5;
+/// ... and whose directions differ by less than asin(contour_membrane_parallel) (0.57°): a short edge that merely
+/// passes near a neighbour's edge line is not a shared edge.
+inline constexpr double contour_membrane_parallel = 1e-2;
+
+/// Gap bridging of compute_external_contour(), relative to ℓ like contour_tolerance. When no piece starts within
+/// contour_tolerance·ℓ of a piece's end, the nearest start within contour_bridge_tolerance·ℓ continues the loop
+/// and the gap is counted in external_contour::bridged_gaps. Why: two polygons that shared an edge and have since
+/// turned by a tiny relative angle δ meet at a crossing whose two computations (i's edge leaving j, j's edge
+/// leaving i) disagree by ~ε|x|/δ; with δ ~ 1e-7 that is ~1e-9 ℓ, the size of contour_tolerance, right where a
+/// compressed zero-void packing starts; and a piece hidden by the membrane leaves a gap up to its length. A bridged
+/// gap changes the enclosed area and the net load by ~gap/perimeter (≤ 1e-5 relative at 10×10).
+inline constexpr double contour_bridge_tolerance = 1e-4;
+
 /// The external contour of a set of polygons. segments are in traversal order: segments[k].to == segments[k+1].from
 /// (within the tolerance), the last ends where the first starts, and the enclosed area is positive (CCW).
 template <class S = double>
@@ -40,6 +63,9 @@ struct external_contour {
   std::vector<segment> segments;
   S area{};                         ///< signed area enclosed by the loop (> 0: it is CCW)
   std::size_t loop_count{};         ///< closed loops found: 1 + the pores (inner loops) + detached islands
+  std::size_t bridged_gaps{};       ///< joints of the kept loop closed within contour_bridge_tolerance only
+  std::size_t open_chains{};        ///< chains of pieces that could not be closed (slivers, ill-conditioned
+                                    ///< crossings inside the sample), dropped; see compute_external_contour
   bool topology_changed{};          ///< the set of (owner, edge) differs from the `previous` contour's
   std::size_t topology_changes{};   ///< previous->topology_changes + topology_changed (a counter to log)
 
@@ -79,16 +105,21 @@ std::vector<std::pair<std::size_t, std::size_t>> contour_key(external_contour<S>
 /// pieces keep their owner's CCW direction, so the union lies on their left; they are chained into loops by matching
 /// each piece's end with the nearest unused piece start within the tolerance. The loop with the largest |signed
 /// area| is the external contour (oriented CCW); the others (pores, islands) are only counted in loop_count.
-/// With `previous`, the topology (the set of owner-edge pairs) is compared and the change counter carried on.
+/// With `exposable`, only the edges of bodies i with (*exposable)[i] are tested (the others still hide edges): a
+/// driver that knows where the contour was a few steps ago passes its owners and their neighbours and skips the
+/// interior, which cannot reach the contour in a few steps. With `previous`, the topology (the set of owner-edge pairs) is compared and the change counter carried on.
 /// At a pinch point (two exposed starts within the tolerance of one end) the nearer start wins; S is explicit:
 /// compute_external_contour<double>([&](std::size_t i) { return sim.world_vertices(i); }, n, pairs).
 ///
 /// Throws invalid_argument for count = 0, a body with fewer than 3 vertices or non-finite ones, a pair index out of
-/// range or i = j; numerical_error when no piece is exposed or a chain of pieces cannot be closed.
+/// range or i = j; numerical_error when no piece is exposed or no chain of pieces closes into a loop. A chain that
+/// cannot be closed while others can is dropped and counted in open_chains: inside a compressed zero-void packing,
+/// nearly collinear former shared edges produce sliver pieces of ~1e-9 ℓ that belong to no loop.
 template <class S, class VertexFn>
 external_contour<S> compute_external_contour(VertexFn&& vertices, std::size_t count,
                                              std::vector<std::pair<std::size_t, std::size_t>> const& pairs,
-                                             external_contour<S> const* previous = nullptr) {
+                                             external_contour<S> const* previous = nullptr,
+                                             std::vector<bool> const* exposable = nullptr) {
   using polygrain::detail::concat;
   using point = vec2<S>;
   if (count == 0) throw invalid_argument("compute_external_contour: body count is 0; expected at least one body");
@@ -118,42 +149,71 @@ external_contour<S> compute_external_contour(VertexFn&& vertices, std::size_t co
     total_area += a / 2;
   }
   first[count] = flat.size();
+  // |edge| of every edge k → k+1, once: the exposure test below needs each neighbour's edges many times.
+  std::vector<S> edge_length(flat.size());
+  for (std::size_t i = 0; i < count; ++i)
+    for (std::size_t k = first[i]; k < first[i + 1]; ++k)
+      edge_length[k] = point(flat[k + 1 < first[i + 1] ? k + 1 : first[i]] - flat[k]).norm();
   S const tol = S(contour_tolerance) * std::sqrt(total_area / S(count));
+  S const bridge_tol = S(contour_bridge_tolerance) * std::sqrt(total_area / S(count));
+  S const membrane = S(contour_membrane_width) * std::sqrt(total_area / S(count));
 
-  std::vector<std::vector<std::size_t>> adjacent(count);
+  if (exposable != nullptr && exposable->size() != count)
+    throw invalid_argument(concat("compute_external_contour: exposable has ", exposable->size(),
+                                  " flags; expected one per body (", count, ")"));
+  auto tested = [&](std::size_t i) { return exposable == nullptr || (*exposable)[i]; };
+  // Neighbours of the tested bodies in CSR form (one allocation, not one vector per body: this runs every few
+  // steps of a simulation).
+  std::vector<std::size_t> adjacent_start(count + 1, 0), adjacent;
   for (auto const& [i, j] : pairs) {
     if (i >= count || j >= count || i == j)
       throw invalid_argument(concat("compute_external_contour: pair (", i, ", ", j, ") is invalid for ", count,
                                     " bodies; expected two different indices below ", count));
-    adjacent[i].push_back(j);
-    adjacent[j].push_back(i);
+    if (tested(i)) ++adjacent_start[i + 1];
+    if (tested(j)) ++adjacent_start[j + 1];
+  }
+  for (std::size_t i = 0; i < count; ++i) adjacent_start[i + 1] += adjacent_start[i];
+  adjacent.resize(adjacent_start[count]);
+  {
+    std::vector<std::size_t> fill(adjacent_start.begin(), adjacent_start.end() - 1);
+    for (auto const& [i, j] : pairs) {
+      if (tested(i)) adjacent[fill[i]++] = j;
+      if (tested(j)) adjacent[fill[j]++] = i;
+    }
   }
 
   using segment = typename external_contour<S>::segment;
   std::vector<segment> pieces;
   std::vector<std::pair<S, S>> removed;  // open parameter intervals of the current edge inside some polygon
   for (std::size_t i = 0; i < count; ++i) {
+    if (!tested(i)) continue;
     std::size_t const ni = first[i + 1] - first[i];
-    std::sort(adjacent[i].begin(), adjacent[i].end());
-    adjacent[i].erase(std::unique(adjacent[i].begin(), adjacent[i].end()), adjacent[i].end());
+    auto const nb_begin = adjacent.begin() + std::ptrdiff_t(adjacent_start[i]);
+    std::sort(nb_begin, adjacent.begin() + std::ptrdiff_t(adjacent_start[i + 1]));
+    auto const nb_end = std::unique(nb_begin, adjacent.begin() + std::ptrdiff_t(adjacent_start[i + 1]));
     for (std::size_t e = 0; e < ni; ++e) {
       point const a = flat[first[i] + e], b = flat[first[i] + (e + 1) % ni];
       point const u = b - a;
       S const len = u.norm();
       if (!(len > tol)) continue;  // a degenerate edge exposes nothing
       removed.clear();
-      for (std::size_t j : adjacent[i]) {
+      for (auto nb = nb_begin; nb != nb_end; ++nb) {
+        std::size_t const j = *nb;
         std::size_t const nj = first[j + 1] - first[j];
         S lo = 0, hi = 1;
         for (std::size_t k = 0; k < nj && lo < hi; ++k) {
           point const p = flat[first[j] + k], q = flat[first[j] + (k + 1) % nj];
-          S const lk = (q - p).norm();
+          S const lk = edge_length[first[j] + k];
           if (!(lk > 0)) continue;
           S const d0 = detail::edge_distance(p, q, lk, a), d1 = detail::edge_distance(p, q, lk, b);
-          if (std::abs(d0) <= tol && std::abs(d1) <= tol) {
-            // Collinear edges: opposite orientation = a shared edge, covered on both sides (no constraint);
-            // same orientation = duplicated boundary, kept once (by the lower index).
-            if (u.dot(q - p) < 0 || j < i) continue;
+          bool const opposite = u.dot(q - p) < 0;
+          bool const parallel = std::abs(cross(u, point(q - p))) <= S(contour_membrane_parallel) * len * lk;
+          S const reach = opposite && parallel ? membrane : tol;
+          if (std::abs(d0) <= reach && std::abs(d1) <= reach) {
+            // Collinear edges: opposite orientation = a shared edge, covered on both sides (no constraint), also
+            // across a gap up to the membrane width; same orientation = duplicated boundary, kept once (by the
+            // lower index).
+            if ((opposite && parallel) || (opposite && reach == tol) || j < i) continue;
             hi = lo;
             break;
           }
@@ -191,14 +251,14 @@ external_contour<S> compute_external_contour(VertexFn&& vertices, std::size_t co
   std::sort(by_x.begin(), by_x.end(),
             [&](std::size_t l, std::size_t r) { return pieces[l].from.x() < pieces[r].from.x(); });
   std::vector<bool> used(np, false);
-  auto next_of = [&](point const& end) {
-    auto it = std::lower_bound(by_x.begin(), by_x.end(), end.x() - tol,
+  auto next_of = [&](point const& end, S reach) {
+    auto it = std::lower_bound(by_x.begin(), by_x.end(), end.x() - reach,
                                [&](std::size_t k, S x) { return pieces[k].from.x() < x; });
     std::size_t best = np;
     S best_d = std::numeric_limits<S>::infinity();
-    for (; it != by_x.end() && pieces[*it].from.x() <= end.x() + tol; ++it) {
+    for (; it != by_x.end() && pieces[*it].from.x() <= end.x() + reach; ++it) {
       S const d = (pieces[*it].from - end).norm();
-      if (d <= tol && d < best_d && !used[*it]) {
+      if (d <= reach && d < best_d && !used[*it]) {
         best = *it;
         best_d = d;
       }
@@ -207,26 +267,45 @@ external_contour<S> compute_external_contour(VertexFn&& vertices, std::size_t co
   };
 
   external_contour<S> out;
+  std::string broken_chain;  // the first chain that could not be closed, for the error message
   S best_abs = -1;
   std::vector<segment> loop;
   for (std::size_t start = 0; start < np; ++start) {
     if (used[start]) continue;
     loop.clear();
+    bool open = false;
+    std::size_t bridged = 0;
     std::size_t k = start;
     used[k] = true;
     loop.push_back(pieces[k]);
     while (true) {
       point const end = pieces[k].to;
-      if ((end - pieces[start].from).norm() <= tol && loop.size() >= 2) break;  // closed
-      std::size_t const nxt = next_of(end);
-      if (nxt == np)
-        throw numerical_error(concat("compute_external_contour: the chain of exposed edge pieces starting on body ",
-                                     pieces[start].owner, " edge ", pieces[start].edge, " breaks at (", end.x(), ", ",
-                                     end.y(), ") after ", loop.size(), " pieces (no unused piece starts within ", tol,
-                                     "); no closed loop can be formed"));
+      S const to_start = (end - pieces[start].from).norm();
+      if (to_start <= tol && loop.size() >= 2) break;  // closed
+      if (to_start <= bridge_tol && loop.size() >= 2 && next_of(end, tol) == np) {
+        ++bridged;  // closed across a gap
+        break;
+      }
+      std::size_t nxt = next_of(end, tol);
+      if (nxt == np) {
+        nxt = next_of(end, bridge_tol);
+        if (nxt != np) ++bridged;
+      }
+      if (nxt == np) {
+        if (broken_chain.empty())
+          broken_chain = concat("the chain of exposed edge pieces starting on body ", pieces[start].owner, " edge ",
+                                pieces[start].edge, " breaks at (", end.x(), ", ", end.y(), ") after ", loop.size(),
+                                " pieces (no unused piece starts within ", tol, " or ", bridge_tol, ")");
+        open = true;
+        break;
+      }
       used[nxt] = true;
       loop.push_back(pieces[nxt]);
       k = nxt;
+    }
+    if (open) {
+      ++out.open_chains;
+      continue;
     }
     ++out.loop_count;
     point const ref = loop.front().from;
@@ -236,8 +315,12 @@ external_contour<S> compute_external_contour(VertexFn&& vertices, std::size_t co
       best_abs = std::abs(area2) / 2;
       out.area = area2 / 2;
       out.segments = loop;
+      out.bridged_gaps = bridged;
     }
   }
+  if (out.loop_count == 0)
+    throw numerical_error(concat("compute_external_contour: no closed loop can be formed from the ", np,
+                                 " exposed edge pieces of ", count, " bodies: ", broken_chain));
   if (out.area < 0) {  // a union's outer loop is CCW already; reverse defensively so the load pushes inward
     std::reverse(out.segments.begin(), out.segments.end());
     for (auto& s : out.segments) std::swap(s.from, s.to);

@@ -126,6 +126,10 @@ class simulation {
     return {m_world.data() + m_offset[body], std::size_t(m_offset[body + 1] - m_offset[body])};
   }
   std::vector<contact_record<S>> const& contacts() const noexcept { return m_contacts; }
+  /// The broad phase's candidate pairs of the last force evaluation (sorted canonical keys, bounding circles
+  /// overlapping): a superset of the contacts, which also holds pairs that merely touch (the shared edges of a
+  /// zero-void packing). Boundary drivers use it to find hidden edges.
+  std::vector<contact::pair_key> const& candidate_pairs() const noexcept { return m_candidates; }
   contact::contact_table<history_type> const& contact_table() const noexcept { return m_table; }
 
   Law const& law() const noexcept { return m_law; }

@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: MIT
+// stress_contour_options<S>: the parameters of the stress-controlled external contour (boundary::stress_contour):
+// boundary damping γb and where it acts, and when the contour is recomputed (targets §1.5, §1.7, errata 5, 26).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace polygrain::boundary {
+
+/// Where the boundary damping −m_i γb v_i of Eq. (fbound) acts. The paper writes it per segment (errata 26);
+/// the default applies it once per boundary polygon, at its centroid, so that a polygon owning three contour
+/// pieces is not damped three times as hard. Both give the same relaxed states; only transients differ.
+enum class boundary_damping : std::uint8_t {
+  per_polygon,  ///< once per polygon owning contour segments, at the centroid (no torque) — the default
+  per_segment,  ///< once per segment, at its midpoint (the literal reading of Eq. fbound), with its torque
+};
+
+template <class S = double>
+struct stress_contour_options {
+  /// γb, 1/s (the paper's α3 = t_b/t_s = 0.001 read literally is γb = 1000/t_s; the other reading 0.001/t_s;
+  /// errata 5: a free parameter). 0 disables the boundary damping.
+  S gamma_b = 0;
+  boundary_damping damping = boundary_damping::per_polygon;
+  /// The contour is recomputed at least every refresh_interval steps (targets §1.5: ≤ 10) ...
+  std::size_t refresh_interval = 10;
+  /// ... and also in any step where the set of contacts of a polygon on the contour changes.
+  bool refresh_on_contact_change = true;
+  /// A contour enclosing less than this fraction of the polygons' total area means the sample fell apart (an
+  /// unstable time step, or tension): stress_contour then throws numerical_error instead of loading debris.
+  S min_area_fraction = S(0.5);
+  /// A recomputed contour whose area differs from the one applied in the last step by more than this fraction is
+  /// rejected (the previous segments stay) and recomputed in the next step: a real deformation changes the area
+  /// by ~p/kn per ramp, a topology change by the area of one notch (~1e-4 of a 10×10 sample).
+  S max_area_jump = S(1e-3);
+  /// That many rejections in a row mean the sample really changed shape that fast: numerical_error.
+  std::size_t max_rejections = 100;
+  /// Topology changes kept in stress_contour::topology_log() (the counter keeps counting beyond).
+  std::size_t max_logged_changes = 1000;
+};
+
+}  // namespace polygrain::boundary
