@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <vector>
 
 #include <Eigen/Core>
@@ -34,6 +35,31 @@ Eigen::Matrix<S, 2, 2> contact_stress(std::vector<engine::contact_record<S>> con
     // record stores, and this keeps the sum literally Σ over bodies of ℓ ⊗ f.
     sum.noalias() += g.branch_i * f_i.transpose();
     sum.noalias() -= g.branch_j * f_i.transpose();
+  }
+  return -sum / area;
+}
+
+/// The Love–Weber stress of a subset of bodies: only the contact ends on bodies k with counted[k] contribute
+/// (ℓ_k ⊗ f_k), averaged over `area` (typically the counted bodies' total area). Over the interior of a sample
+/// this is the stress carried by its contacts, without the boundary polygons on which the external load acts
+/// through lever arms of their own size; at equilibrium it matches the boundary stress up to the sample's
+/// heterogeneity. Flags: any indexable container of values convertible to bool, one per body.
+template <class S, class Flags>
+Eigen::Matrix<S, 2, 2> contact_stress(std::vector<engine::contact_record<S>> const& records, Flags const& counted,
+                                      S area) {
+  if (!(area > 0) || !std::isfinite(area))
+    throw invalid_argument(
+        polygrain::detail::concat("contact_stress: the averaging area must be finite and > 0, got ", area));
+  Eigen::Matrix<S, 2, 2> sum = Eigen::Matrix<S, 2, 2>::Zero();
+  for (auto const& r : records) {
+    std::size_t const i = contact::first_of(r.key), j = contact::second_of(r.key);
+    if (i >= std::size_t(counted.size()) || j >= std::size_t(counted.size()))
+      throw invalid_argument(polygrain::detail::concat("contact_stress: contact (", i, ", ", j, ") names a body beyond "
+                                                       "the ", counted.size(), " flags"));
+    auto const& g = r.geometry;
+    vec2<S> const f_i = -r.force.fn * g.normal - r.force.ft * g.tangent;
+    if (static_cast<bool>(counted[i])) sum.noalias() += g.branch_i * f_i.transpose();
+    if (static_cast<bool>(counted[j])) sum.noalias() -= g.branch_j * f_i.transpose();
   }
   return -sum / area;
 }
