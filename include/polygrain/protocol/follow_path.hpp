@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: MIT
+// follow_path(): step a simulation with a stress_contour boundary along a stress_path, setting the boundary stress
+// of every step to the path's value at the step's end (where the forces are evaluated).
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include "polygrain/core/error.hpp"
+#include "polygrain/detail/format.hpp"
+#include "polygrain/protocol/stress_path.hpp"
+
+namespace polygrain::protocol {
+
+/// ceil(duration/dt) steps; the last one applies path.to() exactly. Returns the number of steps.
+template <class Sim, class S>
+std::uint64_t follow_path(Sim& sim, stress_path<S> const& path, S dt) {
+  if (!(dt > 0) || !std::isfinite(dt))
+    throw invalid_argument(polygrain::detail::concat("follow_path: dt must be finite and > 0, got ", dt));
+  auto const n = std::uint64_t(std::ceil(path.duration() / dt - S(1e-9)));
+  for (std::uint64_t k = 1; k <= n; ++k) {
+    auto const s = k == n ? path.to() : path.at(S(k) * dt);
+    sim.boundary().set_stress(s.sigma1, s.sigma3);
+    sim.step(dt);
+  }
+  return n;
+}
+
+}  // namespace polygrain::protocol

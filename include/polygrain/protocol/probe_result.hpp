@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: MIT
+// probe_result<S>: what one load–unload probe in the direction θ measured: the total strain dε of the loaded state,
+// the plastic strain dε^p left after unloading (Bardet) or the no-slip strain dε^ns (Calvetti), and how well each
+// relaxation converged (targets §1.10).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "polygrain/analysis/strain_vector.hpp"
+#include "polygrain/protocol/relax.hpp"
+#include "polygrain/protocol/stress_increment.hpp"
+
+namespace polygrain::protocol {
+
+/// The two probes of §1.10.
+enum class probe_kind : unsigned char {
+  bardet,    ///< load by dσ(θ), relax → dε; unload, relax → dε^p; dε^e = dε − dε^p
+  calvetti,  ///< on a clone with μ = ∞: load by dσ(θ), relax → dε^ns (purely elastic); no unloading
+};
+
+template <class S = double>
+struct probe_result {
+  probe_kind kind = probe_kind::bardet;
+  S theta{};                        ///< direction in the (dp, dq) plane, degrees
+  stress_increment<S> dsigma;       ///< the increment applied
+  /// Lab-frame Bagi strain tensors relative to the reference state, extension positive. For Calvetti, `loaded` is
+  /// dε^ns and `unloaded` is zero.
+  Eigen::Matrix<S, 2, 2> loaded = Eigen::Matrix<S, 2, 2>::Zero(), unloaded = Eigen::Matrix<S, 2, 2>::Zero();
+  analysis::strain_vector<S> total;    ///< Bardet: dε; Calvetti: dε^ns
+  analysis::strain_vector<S> plastic;  ///< Bardet: dε^p; Calvetti: zero (dε^p = dε_Bardet − dε^ns needs both)
+  analysis::strain_vector<S> elastic;  ///< Bardet: dε − dε^p; Calvetti: dε^ns
+  relaxation_result<S> loaded_relaxation, unloaded_relaxation;
+  std::uint64_t steps = 0;
+
+  /// Every relaxation of the probe converged (a probe that hit a cap is flagged in outputs, not dropped).
+  bool converged() const {
+    return loaded_relaxation.converged && (kind == probe_kind::calvetti || unloaded_relaxation.converged);
+  }
+};
+
+}  // namespace polygrain::protocol
