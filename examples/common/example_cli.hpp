@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The command line shared by every figure example: --fidelity quick|paper, --seed N, --threads N, --out DIR.
+// The command line shared by every figure example: --fidelity smoke|quick|paper, --seed N, --threads N, --out DIR.
+// smoke is the tiny preset the ctest smoke tests run (every code path, numbers not meaningful).
 // Unknown options and bad values stop the program with a message naming them (exit code 2).
 #pragma once
 
@@ -11,16 +12,17 @@
 namespace examples {
 
 struct example_options {
-  std::string fidelity = "quick";  ///< "quick" (minutes, the README's main job) or "paper"
+  std::string fidelity = "quick";  ///< "smoke" (seconds, ctest), "quick" (minutes, the README's main job) or "paper"
   unsigned long long seed = 1;
   unsigned threads = 1;
   std::filesystem::path out;  ///< output folder, created if missing
   bool paper() const { return fidelity == "paper"; }
+  bool smoke() const { return fidelity == "smoke"; }
 };
 
 [[noreturn]] inline void usage_error(char const* program, std::string const& what) {
   std::cerr << program << ": " << what << "\nusage: " << program
-            << " [--fidelity quick|paper] [--seed N] [--threads N] [--out DIR]\n";
+            << " [--fidelity smoke|quick|paper] [--seed N] [--threads N] [--out DIR]\n";
   std::exit(2);
 }
 
@@ -45,8 +47,8 @@ inline example_options parse_options(int argc, char** argv, std::string const& d
     };
     if (arg == "--fidelity") {
       o.fidelity = next();
-      if (o.fidelity != "quick" && o.fidelity != "paper")
-        usage_error(argv[0], "--fidelity expects quick or paper, got '" + o.fidelity + "'");
+      if (o.fidelity != "smoke" && o.fidelity != "quick" && o.fidelity != "paper")
+        usage_error(argv[0], "--fidelity expects smoke, quick or paper, got '" + o.fidelity + "'");
     } else if (arg == "--seed") {
       o.seed = number(next());
     } else if (arg == "--threads") {

@@ -43,6 +43,12 @@ class csv_writer {
     (field(v), ...);
     end_row();
   }
+  /// An empty line between blocks of rows: gnuplot draws each block as its own polyline (CSV readers that
+  /// skip empty lines are unaffected).
+  void blank_line() {
+    if (m_count != 0) throw error("csv_writer: blank_line() inside a row of '" + m_path + "'");
+    m_out << '\n';
+  }
 
  private:
   std::string m_path;

@@ -12,9 +12,10 @@
 
 namespace polygrain::protocol {
 
-/// ceil(duration/dt) steps; the last one applies path.to() exactly. Returns the number of steps.
-template <class Sim, class S>
-std::uint64_t follow_path(Sim& sim, stress_path<S> const& path, S dt) {
+/// ceil(duration/dt) steps; the last one applies path.to() exactly; after step k (1-based) observer(sim, k, σ) is
+/// called. Returns the number of steps.
+template <class Sim, class S, class Observer>
+std::uint64_t follow_path(Sim& sim, stress_path<S> const& path, S dt, Observer&& observer) {
   if (!(dt > 0) || !std::isfinite(dt))
     throw invalid_argument(polygrain::detail::concat("follow_path: dt must be finite and > 0, got ", dt));
   auto const n = std::uint64_t(std::ceil(path.duration() / dt - S(1e-9)));
@@ -22,8 +23,15 @@ std::uint64_t follow_path(Sim& sim, stress_path<S> const& path, S dt) {
     auto const s = k == n ? path.to() : path.at(S(k) * dt);
     sim.boundary().set_stress(s.sigma1, s.sigma3);
     sim.step(dt);
+    observer(static_cast<Sim const&>(sim), k, s);
   }
   return n;
+}
+
+/// follow_path without an observer.
+template <class Sim, class S>
+std::uint64_t follow_path(Sim& sim, stress_path<S> const& path, S dt) {
+  return follow_path(sim, path, dt, [](Sim const&, std::uint64_t, principal_stress<S> const&) {});
 }
 
 }  // namespace polygrain::protocol

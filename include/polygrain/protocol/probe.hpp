@@ -3,8 +3,11 @@
 // (targets §1.10). Each is a pure function of (reference state, reference stress, θ, |dσ|, parameters).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <vector>
 
 #include "polygrain/analysis/strain_gauge.hpp"
 #include "polygrain/analysis/strain_vector.hpp"
@@ -23,6 +26,21 @@ namespace polygrain::protocol {
 /// the bodies, not the driver's load).
 template <class S = double>
 using reference_stress = principal_stress<S>;
+
+/// The path of a probe in strain space, for figures (Fig. 3): the Bagi strain every `interval` (t_s) along the
+/// ramps, and at the end of each relaxation. phase 0 = loading ramp, 1 = loaded and relaxed, 2 = unloading ramp,
+/// 3 = unloaded and relaxed.
+template <class S = double>
+struct probe_trace {
+  struct point {
+    int phase{};
+    S time{};                       ///< since the start of the probe, t_s
+    principal_stress<S> stress;     ///< applied at that step
+    analysis::strain_vector<S> strain;
+  };
+  S interval = S(10);
+  std::vector<point> points;
+};
 
 /// Calvetti's μ = ∞ for the paper's law (contact::make_no_slip). A user law passes its own callable.
 struct paper_no_slip {
@@ -56,9 +74,10 @@ stress_path<S> probe_path(reference_stress<S> const& from, stress_increment<S> c
 /// Bardet's load–unload probe: on `sim` (a clone: taken by value), ramp σ_ref → σ_ref + dσ(θ) over t0 and relax
 /// (dε), ramp back over t0 and relax (dε^p); dε^e = dε − dε^p. Strains are Bagi strains relative to the reference
 /// contour, computed from the state alone (analysis::strain_gauge).
+/// With `trace`, the strain path is recorded as well (it does not change the result).
 template <class Sim, class S>
 probe_result<S> bardet_probe(Sim sim, reference_stress<S> const& ref, S theta_degrees, S magnitude,
-                             protocol_parameters<S> const& prm) {
+                             protocol_parameters<S> const& prm, probe_trace<S>* trace = nullptr) {
   prm.validate();
   probe_result<S> r;
   r.kind = probe_kind::bardet;
@@ -67,14 +86,31 @@ probe_result<S> bardet_probe(Sim sim, reference_stress<S> const& ref, S theta_de
   detail::start_probe(sim, ref);
   auto const gauge = analysis::strain_gauge<S>::of(sim);
   S const dt = prm.time_step();
-  r.steps += follow_path(sim, detail::probe_path(ref, r.dsigma, prm, false), dt);
+  auto const every = std::max<std::uint64_t>(1, std::uint64_t(std::llround((trace ? trace->interval : S(1)) *
+                                                                           prm.t_s() / dt)));
+  auto record = [&](int phase, principal_stress<S> const& s, std::uint64_t steps) {
+    if (trace)
+      trace->points.push_back(
+          {phase, S(steps) * dt / prm.t_s(), s, analysis::strain_vector<S>::from_tensor(gauge.strain(sim))});
+  };
+  auto ramp = [&](bool back, int phase) {
+    std::uint64_t const before = r.steps;
+    r.steps += follow_path(sim, detail::probe_path(ref, r.dsigma, prm, back), dt,
+                           [&](Sim const&, std::uint64_t k, principal_stress<S> const& s) {
+                             if (trace && k % every == 0) record(phase, s, before + k);
+                           });
+  };
+  record(0, ref, 0);
+  ramp(false, 0);
   r.loaded_relaxation = relax(sim, dt, prm.t_s(), prm.relaxation);
   r.loaded = gauge.strain(sim);
   r.steps += r.loaded_relaxation.steps;
-  r.steps += follow_path(sim, detail::probe_path(ref, r.dsigma, prm, true), dt);
+  record(1, {ref.sigma1 + r.dsigma.dsigma1, ref.sigma3 + r.dsigma.dsigma3}, r.steps);
+  ramp(true, 2);
   r.unloaded_relaxation = relax(sim, dt, prm.t_s(), prm.relaxation);
   r.unloaded = gauge.strain(sim);
   r.steps += r.unloaded_relaxation.steps;
+  record(3, ref, r.steps);
   r.total = analysis::strain_vector<S>::from_tensor(r.loaded);
   r.plastic = analysis::strain_vector<S>::from_tensor(r.unloaded);
   r.elastic = analysis::strain_vector<S>::from_tensor(r.loaded - r.unloaded);

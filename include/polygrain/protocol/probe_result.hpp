@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "polygrain/analysis/probe_response.hpp"
 #include "polygrain/analysis/strain_vector.hpp"
 #include "polygrain/protocol/relax.hpp"
 #include "polygrain/protocol/stress_increment.hpp"
@@ -37,5 +38,31 @@ struct probe_result {
     return loaded_relaxation.converged && (kind == probe_kind::calvetti || unloaded_relaxation.converged);
   }
 };
+
+/// The probe as the envelope analysis reads it (analysis/elastic_response.hpp, plastic_response.hpp): Bardet's
+/// dε, dε^p and dε^e = dε − dε^p.
+template <class S>
+analysis::probe_response<S> response_of(probe_result<S> const& bardet) {
+  analysis::probe_response<S> r;
+  r.theta_degrees = bardet.theta;
+  r.magnitude = bardet.dsigma.magnitude();
+  r.dp = bardet.dsigma.dp;
+  r.dq = bardet.dsigma.dq;
+  r.total = bardet.total;
+  r.plastic = bardet.plastic;
+  r.elastic = bardet.elastic;
+  return r;
+}
+
+/// Calvetti's reading of the same direction: dε from the Bardet probe, dε^e := dε^ns from the no-slip probe and
+/// dε^p = dε − dε^ns (targets §1.10).
+template <class S>
+analysis::probe_response<S> response_of(probe_result<S> const& bardet, probe_result<S> const& calvetti) {
+  analysis::probe_response<S> r = response_of(bardet);
+  r.elastic = calvetti.elastic;
+  r.plastic = {bardet.total.de - calvetti.elastic.de, bardet.total.dgamma - calvetti.elastic.dgamma,
+               bardet.total.d12 - calvetti.elastic.d12};
+  return r;
+}
 
 }  // namespace polygrain::protocol
