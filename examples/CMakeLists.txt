@@ -11,3 +11,17 @@ foreach(src IN LISTS polygrain_examples)
   add_test(NAME example.${name}
            COMMAND ${name} --fidelity smoke --out ${PROJECT_BINARY_DIR}/example-out/${name})
 endforeach()
+
+# The reproduction runner on the tiny preset: every figure example at smoke fidelity through
+# scripts/reproduce.sh (gnuplot included) and scripts/report.sh, which fails if an example wrote no summary.json or
+# a compared number is not finite. Not a timing test.
+find_program(POLYGRAIN_BASH bash)
+find_program(POLYGRAIN_GNUPLOT gnuplot)
+if(POLYGRAIN_BASH AND POLYGRAIN_GNUPLOT)
+  add_test(NAME reproduction.smoke
+           COMMAND ${POLYGRAIN_BASH} ${PROJECT_SOURCE_DIR}/scripts/reproduce.sh
+                   --examples-dir ${CMAKE_CURRENT_BINARY_DIR} --out-root ${PROJECT_BINARY_DIR}/reproduction-smoke
+                   --fidelity smoke --threads 2
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(reproduction.smoke PROPERTIES ENVIRONMENT "POLYGRAIN_SKIP_SETUP=1" TIMEOUT 900)
+endif()

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <vector>
 
+#include "common/comparison.hpp"
 #include "common/example_cli.hpp"
 #include "common/lab_presets.hpp"
 #include "polygrain/analysis/boundary_stress.hpp"
@@ -99,7 +100,6 @@ int main(int argc, char** argv) {
 
   // 4. The summary, with the paper's numbers (targets §3: φ 87.2° ± 8°, ψ 76.7° ± 10°; errata 23: the paper's
   // own fit at q/p = 0.25 gives φ = 93.7°, ψ = 68.1°).
-  auto verdict = [](double ours, double paper, double tol) { return std::abs(ours - paper) <= tol ? "MATCH" : "MISS"; };
   bool const finite = std::isfinite(plastic.fit.phi) && std::isfinite(plastic.fit.psi) && std::isfinite(plastic.fit.h) &&
                       std::isfinite(elastic.E);
   std::ofstream js(opt.out / "summary.json");
@@ -132,13 +132,18 @@ int main(int argc, char** argv) {
       .member("nu", elastic.nu)
       .member("alpha", elastic.alpha)
       .member("reversal_plasticity_max_rel", worst_reversal)
-      .member("paper_phi_deg", 87.2)
-      .member("paper_psi_deg", 76.7)
-      .member("phi_vs_paper", verdict(plastic.fit.phi, 87.2, 8))
-      .member("psi_vs_paper", verdict(plastic.fit.psi, 76.7, 10))
-      .member("non_associated", plastic.fit.phi - plastic.fit.psi > 5 ? "MATCH" : "MISS")
-      .member("reversal_plasticity_below_1pct", worst_reversal < 0.01 ? "MATCH" : "MISS")
-      .end_object();
+      ;
+  using examples::comparison;
+  examples::write_comparisons(
+      j,
+      {comparison::within("yield direction phi (deg), truncated-cosine fit", plastic.fit.phi, 87.2, 8),
+       comparison::within("flow direction psi (deg), truncated-cosine fit", plastic.fit.psi, 76.7, 10),
+       comparison::holds("non-associated flow: phi - psi (deg)", plastic.fit.phi - plastic.fit.psi,
+                         plastic.fit.phi - plastic.fit.psi > 5, "phi != psi", "> 5"),
+       comparison::holds("reversal plasticity: max |de_e(Bardet) - de_ns(Calvetti)| / |de_ns|", worst_reversal,
+                         worst_reversal < 0.01, "< 1 %", "< 0.01")},
+      opt.out);
+  j.end_object();
   js << '\n';
   std::fprintf(stderr,
                "fig03: phi = %.1f deg (paper 87.2), psi = %.1f deg (paper 76.7), h = %.3g Pa; E = %.3g Pa, nu = %.3f, "

@@ -1,48 +1,78 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# The README's main command: installs what is missing (scripts/setup.sh), builds the examples in Release
-# (build/release), runs every figure and table example (examples/fig*.cpp, examples/table*.cpp) into
-# out/<name>/, renders examples/figures/<name>.gp with gnuplot where it exists, and writes out/index.md.
-# Extra arguments go to every example, e.g. `bash scripts/reproduce.sh --fidelity paper` (hours) or `--seed 7`
-# (not --out: the outputs must stay where gnuplot and out/index.md look for them).
+# The README's main command, the reproduction runner: installs what is missing (scripts/setup.sh), builds the
+# examples in Release (build/release), runs every figure and table example (examples/fig*.cpp, table*.cpp) and the
+# two protocol examples the paper quotes numbers from (biaxial_calibration, rate_check) into out/<name>/, renders
+# examples/figures/<name>.gp with gnuplot, and writes out/report.md and out/summary.json (scripts/report.sh).
+#
+# The figure examples of Figs. 4–14 share one run of the stress-state grid, cached in out/state-grid-*/: the first
+# example computes it, the others load it, and a run interrupted midway resumes from the states already done.
+#
+# Options (everything else goes to every example, e.g. --fidelity paper (hours), --seed 7):
+#   --resume            skip examples whose summary.json and figure exist from an earlier run
+#   --examples-dir DIR  use the example executables in DIR instead of building (the ctest smoke test)
+#   --out-root DIR      write into DIR instead of out/
+# --threads defaults to the number of cores.
 set -euo pipefail
 
 # shellcheck source=scripts/setup.sh
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
-for arg in "$@"; do
-  [[ "$arg" != --out* ]] || polygrain_die "--out is set per example (out/<name>); pass --fidelity or --seed only"
+resume=0
+exe_dir=""
+root=out
+args=()
+threads_given=0
+while (($# > 0)); do
+  case "$1" in
+    --resume) resume=1 ;;
+    --examples-dir) exe_dir="$2"; shift ;;
+    --out-root) root="$2"; shift ;;
+    --out|--out=*) polygrain_die "--out is set per example (<out-root>/<name>); use --out-root" ;;
+    --threads) threads_given=1; args+=("$1" "$2"); shift ;;
+    *) args+=("$1") ;;
+  esac
+  shift
 done
-polygrain_setup
+((threads_given)) || args+=(--threads "$(nproc 2>/dev/null || echo 1)")
 
-build=build/release
-polygrain_configure_build "$build" -DPOLYGRAIN_BUILD_EXAMPLES=ON -DPOLYGRAIN_BUILD_TESTS=OFF
+if [[ -z "$exe_dir" ]]; then
+  polygrain_setup
+  build=build/release
+  polygrain_configure_build "$build" -DPOLYGRAIN_BUILD_EXAMPLES=ON -DPOLYGRAIN_BUILD_TESTS=OFF
+  exe_dir="$build/examples"
+fi
 
 shopt -s nullglob
 names=()
-for src in examples/fig*.cpp examples/table*.cpp; do
+for src in examples/fig*.cpp examples/table*.cpp examples/biaxial_calibration.cpp examples/rate_check.cpp; do
   names+=("$(basename "$src" .cpp)")
 done
 shopt -u nullglob
 
-mkdir -p out
+mkdir -p "$root"
 start=$SECONDS
 failed=()
+k=0
 for name in "${names[@]}"; do
-  exe="$build/examples/$name"
-  outdir="out/$name"
+  k=$((k + 1))
+  exe="$exe_dir/$name"
+  outdir="$root/$name"
   if [[ ! -x "$exe" ]]; then
     polygrain_log "error: $name: no executable $exe after the build"
     failed+=("$name")
     continue
   fi
-  polygrain_log "running $name${*:+ $*} (into $outdir)"
+  if ((resume)) && [[ -f "$outdir/summary.json" && -f "$outdir/$name.png" ]]; then
+    polygrain_log "[$k/${#names[@]}] $name: kept from an earlier run (--resume)"
+    continue
+  fi
+  polygrain_log "[$k/${#names[@]}] running $name ${args[*]} (into $outdir; $((SECONDS - start)) s so far)"
   t0=$SECONDS
-  # What out/index.md shows must come from this run, not from an earlier one (other files, such as checkpoints
-  # of a long paper run, stay).
-  rm -f "$outdir/$name.png" "$outdir/summary.json"
-  # The defaults come first, so that the caller's --fidelity/--out win (the last occurrence of an option counts).
+  # What the report shows must come from this run, not from an earlier one (the state-grid cache stays).
+  rm -f "$outdir/$name.png" "$outdir/summary.json" "$outdir/comparisons.tsv"
+  # The defaults come first, so that the caller's --fidelity wins (the last occurrence of an option counts).
   rc=0
-  "$exe" --fidelity quick --out "$outdir" "$@" </dev/null || rc=$?
+  "$exe" --fidelity quick --out "$outdir" "${args[@]}" </dev/null || rc=$?
   if ((rc != 0)); then
     polygrain_log "error: $name failed (exit code $rc); its partial output is in $outdir"
     failed+=("$name")
@@ -64,41 +94,9 @@ for name in "${names[@]}"; do
   polygrain_log "$name done in $((SECONDS - t0)) s"
 done
 
-# out/index.md: one section per example, with its figure and its summary.json (links relative to out/).
-{
-  echo "# polygrain: reproduced figures and tables"
-  echo
-  echo "Written by \`bash scripts/reproduce.sh${*:+ $*}\` on $(date -u '+%Y-%m-%d %H:%M UTC')" \
-    "from commit $(git describe --always --dirty 2>/dev/null || echo unknown)."
-  echo
-  if ((${#names[@]} == 0)); then
-    echo "No figure examples exist yet (examples/fig*.cpp, examples/table*.cpp)."
-  fi
-  for name in "${names[@]}"; do
-    echo "## $name"
-    echo
-    if [[ " ${failed[*]} " == *" $name "* ]]; then
-      echo "**FAILED** — see the messages of scripts/reproduce.sh."
-      echo
-    fi
-    if [[ -f "out/$name/$name.png" ]]; then
-      echo "![$name]($name/$name.png)"
-    elif [[ -f "examples/figures/$name.gp" ]]; then
-      echo "No figure: $name.png was not rendered."
-    else
-      echo "No figure script (examples/figures/$name.gp)."
-    fi
-    echo
-    if [[ -f "out/$name/summary.json" ]]; then
-      echo "Summary: [$name/summary.json]($name/summary.json)"
-    else
-      echo "No summary.json."
-    fi
-    echo
-  done
-} >out/index.md
+bash scripts/report.sh "$root" "${args[*]}" "${failed[@]}"
 
 if ((${#failed[@]} > 0)); then
-  polygrain_die "${#failed[@]} of ${#names[@]} examples failed: ${failed[*]} (see out/index.md)"
+  polygrain_die "${#failed[@]} of ${#names[@]} examples failed: ${failed[*]} (see $root/report.md)"
 fi
-polygrain_log "OK: ${#names[@]} examples in $((SECONDS - start)) s; see out/index.md"
+polygrain_log "OK: ${#names[@]} examples in $((SECONDS - start)) s; see $root/report.md"

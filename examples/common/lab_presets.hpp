@@ -55,7 +55,7 @@ struct lab_preset {
   }
 };
 
-/// smoke: 5×5, α4 = 20, 6 directions (the Fourier sums need ≥ 5), 2 states (seconds: ctest). quick: 10×10, α4 = 100, 16 directions, q/p = 0 …
+/// smoke: 5×5, α4 = 20, 6 directions (the Fourier sums need ≥ 5), 2 states (seconds: ctest). quick: 10×10, α4 = 100, 12 directions, q/p = 0 …
 /// 0.7 (minutes: the README's main job; α4 from rate_check, docs/protocol.md). paper: 20×20, α4 = 10⁴,
 /// 36 directions (hours).
 inline lab_preset make_lab_preset(example_options const& opt) {
@@ -79,7 +79,7 @@ inline lab_preset make_lab_preset(example_options const& opt) {
     p.protocol.relaxation.max_time = 1e5;
   } else {
     p.lattice = 10;
-    p.directions = 16;
+    p.directions = 12;
     p.q_over_p = {0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7};
     p.protocol.alpha4 = 100;
     p.protocol.relaxation.window = 20;
