@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <sstream>
 #include <string>
@@ -43,7 +44,8 @@ struct grid_point {
 /// What the figures need of a state.
 struct grid_state {
   grid_point point;
-  bool relaxed = false;                 ///< every relaxation of the preparation converged
+  bool relaxed = false;                 ///< the final relaxation of the preparation converged: an equilibrium
+  bool all_relaxed = false;             ///< ... and so did the intermediate ones (after the isotropic phase)
   double preparation_time_ts = 0;
   std::size_t topology_changes = 0;
   double sigma11 = 0, sigma22 = 0, sigma12 = 0;  ///< boundary stress of the reference, Pa
@@ -109,9 +111,9 @@ void save_state(std::filesystem::path const& dir, grid_point const& pt, Sim cons
   {
     polygrain::io::csv_writer s((tmp / "state.csv").string(),
                                 {"p", "q_over_p", "relaxed", "preparation_time_ts", "topology_changes", "sigma11",
-                                 "sigma22", "sigma12"});
-    s.row(pt.p, pt.q_over_p, int(rep.all_relaxed), rep.time, rep.topology_changes, sigma(0, 0), sigma(1, 1),
-          sigma(0, 1));
+                                 "sigma22", "sigma12", "all_relaxed"});
+    s.row(pt.p, pt.q_over_p, int(rep.relaxation.converged), rep.time, rep.topology_changes, sigma(0, 0),
+          sigma(1, 1), sigma(0, 1), int(rep.all_relaxed));
     polygrain::io::csv_writer b((tmp / "bodies.csv").string(), {"i", "x", "y", "on_contour"});
     for (std::size_t i = 0; i < sim.size(); ++i)
       b.row(i, sim.bodies().x[i].x(), sim.bodies().x[i].y(), int(sim.boundary().on_contour()[i]));
@@ -147,13 +149,19 @@ inline void save_probes(std::filesystem::path const& dir, std::vector<polygrain:
 inline grid_state load_state(std::filesystem::path const& dir, grid_point const& pt) {
   grid_state s;
   s.point = pt;
-  auto const st = read_numbers(dir / "state.csv").at(0);
+  auto const rows = read_numbers(dir / "state.csv");
+  if (rows.size() != 1 || rows[0].size() != 9)
+    throw polygrain::io_error("state grid: '" + (dir / "state.csv").string() +
+                              "' is not a state written by this version (expected one row of 9 numbers); delete the "
+                              "folder " + dir.parent_path().string() + " to recompute the grid");
+  auto const& st = rows[0];
   s.relaxed = st.at(2) != 0;
   s.preparation_time_ts = st.at(3);
   s.topology_changes = std::size_t(st.at(4));
   s.sigma11 = st.at(5);
   s.sigma22 = st.at(6);
   s.sigma12 = st.at(7);
+  s.all_relaxed = st.at(8) != 0;
   for (auto const& b : read_numbers(dir / "bodies.csv")) {
     s.x.push_back(b.at(1));
     s.y.push_back(b.at(2));
@@ -241,9 +249,17 @@ inline std::vector<grid_state> load_or_run_grid(lab_preset const& preset, std::v
   };
   std::vector<job> jobs;
   auto const thetas = protocol::probe_directions<double>(preset.directions);
-  for (std::size_t k = 0; k < points.size(); ++k)
-    if (points[k].probed && !fs::exists(cache / points[k].name() / "probes.csv"))
-      for (std::size_t d = 0; d < thetas.size(); ++d) jobs.push_back({k, d});
+  // A state whose preparation did not relax is not probed (targets §4 and errata 24: near failure the reference is
+  // not an equilibrium, and a probe from it measures the collapse); it gets an empty probes.csv.
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    if (!points[k].probed || fs::exists(cache / points[k].name() / "probes.csv")) continue;
+    if (!detail::load_state(cache / points[k].name(), {points[k].p, points[k].q_over_p, false}).relaxed) {
+      std::fprintf(stderr, "state grid: %s did not relax: not probed\n", points[k].name().c_str());
+      detail::save_probes(cache / points[k].name(), {});
+      continue;
+    }
+    for (std::size_t d = 0; d < thetas.size(); ++d) jobs.push_back({k, d});
+  }
   if (!jobs.empty()) {
     std::fprintf(stderr, "state grid: %zu probes\n", jobs.size());
     polygrain::io::progress_meter meter("state grid: probes", double(jobs.size()));
@@ -261,8 +277,20 @@ inline std::vector<grid_state> load_or_run_grid(lab_preset const& preset, std::v
     protocol::parallel_for(jobs.size(), opt.threads, [&](std::size_t n) {
       auto const& pt = points[jobs[n].state];
       protocol::reference_stress<double> const ref{pt.p * (1 + pt.q_over_p), pt.p * (1 - pt.q_over_p)};
-      results[n] = protocol::bardet_probe(references[slot[jobs[n].state]], ref, thetas[jobs[n].direction],
-                                          preset.magnitude, prm);
+      try {
+        results[n] = protocol::bardet_probe(references[slot[jobs[n].state]], ref, thetas[jobs[n].direction],
+                                            preset.magnitude, prm);
+      } catch (polygrain::numerical_error const& e) {
+        // The sample collapsed during this probe (e.g. a load beyond the yield surface near failure): a failed
+        // probe, recorded as not converged with NaN strains, not the end of the grid.
+        std::fprintf(stderr, "state grid: %s, theta = %g: probe failed: %s\n", pt.name().c_str(),
+                     thetas[jobs[n].direction], e.what());
+        auto& r = results[n];
+        r.theta = thetas[jobs[n].direction];
+        r.dsigma = protocol::stress_increment<double>::from_direction(r.theta, preset.magnitude);
+        r.loaded.setConstant(std::numeric_limits<double>::quiet_NaN());
+        r.unloaded.setConstant(std::numeric_limits<double>::quiet_NaN());
+      }
       meter.add(1);
     });
     meter.finish();

@@ -1,0 +1,272 @@
+// SPDX-License-Identifier: MIT
+// Fig. 5 of the paper: the fabric coefficients a0, a1, a2 of the branch-vector distribution
+// Ω(ϕ) = (N0/2π)[a0 + a1 cos2ϕ + a2 cos4ϕ] against q/p at p = 160 kPa (targets §2 Fig. 5, §1.13), with the sin terms
+// b1, b2 (coaxiality) and the residual of the 3-term form (and of the 2-term form, to show that a2 is needed).
+// Interior polygons only; N0 = N of the q/p = 0 state at the same p. States come from the shared state grid.
+// Writes fabric_vs_qp.csv, summary.json, comparisons.tsv; examples/figures/fig05_fabric.gp draws it.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "common/comparison.hpp"
+#include "common/example_cli.hpp"
+#include "common/lab_presets.hpp"
+#include "common/state_grid.hpp"
+#include "polygrain/analysis/contact_statistics.hpp"
+#include "polygrain/analysis/fabric.hpp"
+#include "polygrain/analysis/least_squares.hpp"
+#include "polygrain/core/error.hpp"
+#include "polygrain/io/csv_writer.hpp"
+#include "polygrain/io/json_writer.hpp"
+
+namespace analysis = polygrain::analysis;
+using examples::comparison;
+
+namespace {
+
+double const kNaN = std::numeric_limits<double>::quiet_NaN();
+double const pi = 3.14159265358979323846;
+std::size_t const residual_bins = 36;
+double const isotropy_q_over_p = 0.4;  // the paper's isotropy limit: "almost no open contacts for q < 0.4p"
+double const isotropy_a = 0.01;        // targets §3: a < 0.01 below the isotropy limit
+
+bool same_pressure(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); }
+
+/// One row of fabric_vs_qp.csv.
+struct row {
+  examples::grid_state const* state = nullptr;
+  bool main = false;  ///< p = preset.pressure
+  double N0 = kNaN, N = kNaN;
+  std::size_t bodies = 0, contacts = 0;
+  double a0 = kNaN, a1 = kNaN, a2 = kNaN, b1 = kNaN, b2 = kNaN;
+  double se_a0 = kNaN, se_a1 = kNaN, se_a2 = kNaN, se_b1 = kNaN, se_b2 = kNaN;
+  double fit_rms = kNaN, fit_rms_2term = kNaN, noise_rms = kNaN;
+  double qp() const { return state->point.q_over_p; }
+  double a() const { return 1 - a0; }
+};
+
+/// RMS over the half-turn bins of (histogram − bin average of (N0/2π)(a0 + a1 cos2ϕ)): the residual without a2,
+/// computed exactly as fabric::fit_rms is for the 3-term form.
+double two_term_residual(examples::grid_state const& s, analysis::fabric<double> const& f) {
+  auto const h =
+      analysis::fabric<double>::histogram(s.contacts, s.on_contour, residual_bins, analysis::rose_range::half_turn);
+  double const w = pi / double(residual_bins);
+  double r2 = 0;
+  for (std::size_t k = 0; k < residual_bins; ++k) {
+    double const lo = double(k) * w, hi = lo + w;
+    double const cos2 = (std::sin(2 * hi) - std::sin(2 * lo)) / (2 * w);
+    double const d = h[k] - f.N0 / (2 * pi) * (f.a0 + f.a1 * cos2);
+    r2 += d * d;
+  }
+  return std::sqrt(r2 / double(residual_bins));
+}
+
+/// Slope of y against x by least squares, with its standard error: the chord (SE NaN) for 2 points, NaN for
+/// fewer or when the fit fails.
+std::pair<double, double> slope(std::vector<double> const& x, std::vector<double> const& y) {
+  if (x.size() < 2) return {kNaN, kNaN};
+  if (x.size() == 2) return {(y[1] - y[0]) / (x[1] - x[0]), kNaN};
+  try {
+    auto const fit = analysis::fit_linear(x, y);
+    return {fit.beta(1), fit.standard_error(1)};
+  } catch (polygrain::error const&) {
+    return {kNaN, kNaN};
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  auto const opt = examples::parse_options(argc, argv, "out/fig05_fabric");
+  auto const preset = examples::make_lab_preset(opt);
+  auto const grid = examples::load_or_run_grid(preset, examples::grid_points(preset), opt);
+  std::vector<std::string> notes;
+
+  // 1. The states sorted by (p, q/p); N0 per pressure = N (interior polygons) of the q/p = 0 state at that p.
+  std::vector<examples::grid_state const*> order;
+  for (auto const& s : grid) order.push_back(&s);
+  std::stable_sort(order.begin(), order.end(), [](auto const* a, auto const* b) {
+    return a->point.p != b->point.p ? a->point.p < b->point.p : a->point.q_over_p < b->point.q_over_p;
+  });
+  std::vector<std::pair<double, double>> N0_at;  // (p, N0)
+  for (auto const* s : order) {
+    if (!N0_at.empty() && same_pressure(N0_at.back().first, s->point.p)) continue;
+    double N0 = kNaN;
+    for (auto const* z : order)
+      if (same_pressure(z->point.p, s->point.p) && z->point.q_over_p == 0) {
+        if (!z->relaxed) notes.push_back("N0 at " + z->point.name() + " comes from a state that did not relax");
+        N0 = analysis::contact_statistics::from_records(z->contacts, z->on_contour).coordination();
+        break;
+      }
+    if (!std::isfinite(N0))
+      notes.push_back("no q/p = 0 state at p = " + comparison::number(s->point.p / 1e3) +
+                      " kPa: no N0, no fabric there");
+    N0_at.emplace_back(s->point.p, N0);
+  }
+  auto N0_of = [&](double p) {
+    for (auto const& [pp, n0] : N0_at)
+      if (same_pressure(pp, p)) return n0;
+    return kNaN;
+  };
+
+  // 2. The fabric of every state.
+  std::vector<row> rows;
+  for (auto const* s : order) {
+    row r;
+    r.state = s;
+    r.main = same_pressure(s->point.p, preset.pressure);
+    r.N0 = N0_of(s->point.p);
+    if (!s->relaxed)
+      notes.push_back(s->point.name() + " did not relax: flagged (relaxed = 0 in the CSV), used in no comparison");
+    try {
+      if (!(r.N0 > 0)) throw polygrain::invalid_argument("no N0 at this pressure");
+      auto const f = analysis::fabric<double>::from_records(s->contacts, s->on_contour, r.N0, residual_bins);
+      r.N = f.coordination();
+      r.bodies = f.counted_bodies;
+      r.contacts = f.counted_contacts;
+      r.a0 = f.a0, r.a1 = f.a1, r.a2 = f.a2, r.b1 = f.b1, r.b2 = f.b2;
+      r.se_a0 = f.se_a0, r.se_a1 = f.se_a1, r.se_a2 = f.se_a2, r.se_b1 = f.se_b1, r.se_b2 = f.se_b2;
+      r.fit_rms = f.fit_rms;
+      r.noise_rms = f.noise_rms;
+      r.fit_rms_2term = two_term_residual(*s, f);
+    } catch (polygrain::error const& e) {
+      notes.push_back(s->point.name() + ": no fabric (" + e.what() + ")");
+    }
+    rows.push_back(r);
+  }
+
+  {
+    std::string const file = (opt.out / "fabric_vs_qp.csv").string();
+    // clang-format off
+    polygrain::io::csv_writer csv(file, {"p", "q_over_p", "main", "relaxed", "all_relaxed", "interior_polygons",
+                                         "contacts", "N0", "N", "a", "a0", "se_a0", "a1", "se_a1", "a2", "se_a2", "b1",
+                                         "se_b1", "b2", "se_b2", "fit_rms", "fit_rms_2term", "noise_rms"});
+    // clang-format on
+    for (auto const& r : rows)
+      csv.row(r.state->point.p, r.qp(), int(r.main), int(r.state->relaxed), int(r.state->all_relaxed), r.bodies,
+              r.contacts, r.N0, r.N, r.a(), r.a0, r.se_a0, r.a1, r.se_a1, r.a2, r.se_a2, r.b1, r.se_b1, r.b2, r.se_b2,
+              r.fit_rms, r.fit_rms_2term, r.noise_rms);
+  }
+
+  // 3. The paper's statements, on the relaxed states at p = preset.pressure.
+  std::vector<row const*> main;
+  for (auto const& r : rows)
+    if (r.main && r.state->relaxed && std::isfinite(r.a0)) main.push_back(&r);
+  double const N0_main = N0_of(preset.pressure);
+  // Below the isotropy limit: max |a| = max |1 − a0| and the largest |a1|/SE over 0 < q/p < 0.4.
+  double max_a_below = kNaN, max_a1_below = kNaN, max_a1_sigma_below = kNaN;
+  for (auto const* r : main)
+    if (r->qp() > 0 && r->qp() < isotropy_q_over_p - 1e-9) {
+      max_a_below = std::isfinite(max_a_below) ? std::max(max_a_below, std::abs(r->a())) : std::abs(r->a());
+      max_a1_below = std::isfinite(max_a1_below) ? std::max(max_a1_below, std::abs(r->a1)) : std::abs(r->a1);
+      double const z = std::abs(r->a1) / r->se_a1;
+      max_a1_sigma_below = std::isfinite(max_a1_sigma_below) ? std::max(max_a1_sigma_below, z) : z;
+    }
+  if (!std::isfinite(max_a_below)) notes.push_back("no relaxed state with 0 < q/p < 0.4: the isotropy checks are NaN");
+  // Our isotropy limit: where a = 1 − a0 first reaches 0.01 (linear interpolation between grid states).
+  double isotropy_limit = kNaN;
+  for (std::size_t k = 1; k < main.size(); ++k)
+    if (main[k]->a() >= isotropy_a) {
+      double const a_lo = main[k - 1]->a(), a_hi = main[k]->a();
+      isotropy_limit = a_lo >= isotropy_a ? main[k - 1]->qp()
+                                          : main[k - 1]->qp() + (isotropy_a - a_lo) / (a_hi - a_lo) *
+                                                                    (main[k]->qp() - main[k - 1]->qp());
+      break;
+    }
+  if (!std::isfinite(isotropy_limit) && !main.empty())
+    notes.push_back("a = 1 - a0 stays below 0.01 up to q/p = " + comparison::number(main.back()->qp()) +
+                    ": isotropy limit not reached (NaN)");
+  // Above it: slopes of a0 and a1 against q/p over q/p ≥ 0.4.
+  std::vector<double> x_hi, a0_hi, a1_hi;
+  for (auto const* r : main)
+    if (r->qp() >= isotropy_q_over_p - 1e-9) {
+      x_hi.push_back(r->qp());
+      a0_hi.push_back(r->a0);
+      a1_hi.push_back(r->a1);
+    }
+  auto const a0_slope = slope(x_hi, a0_hi), a1_slope = slope(x_hi, a1_hi);
+  if (x_hi.size() < 3)
+    notes.push_back("fewer than 3 relaxed states with q/p >= 0.4: the slopes above the limit are chords or NaN");
+  row const* top = main.empty() ? nullptr : main.back();
+  double const a1_top = top ? top->a1 : kNaN, a2_sigma_top = top ? std::abs(top->a2) / top->se_a2 : kNaN;
+
+  std::vector<comparison> comparisons{
+      comparison::between("initial coordination N0 (interior polygons, q/p = 0)", N0_main, 5.9, 6.1, "6.0"),
+      comparison::between("a = 1 - a0, max |a| over 0 < q/p < 0.4 (almost no open contacts)", max_a_below, 0,
+                          isotropy_a, "a0 ~ 1"),
+      comparison::holds("a1, max |a1|/SE over 0 < q/p < 0.4 (a1 ~ 0 within noise)", max_a1_sigma_below,
+                        max_a1_sigma_below < 2, "a1 ~ 0", "< 2 standard errors"),
+      comparison::between("isotropy limit: q/p where a = 1 - a0 reaches 0.01", isotropy_limit, 0.3, 0.5, "0.4"),
+      comparison::holds("a0 decreases above q/p = 0.4: slope da0/d(q/p)", a0_slope.first, a0_slope.first < 0,
+                        "decreases", "< 0"),
+      comparison::holds("a1 grows above q/p = 0.4: slope da1/d(q/p)", a1_slope.first, a1_slope.first > 0, "grows",
+                        "> 0"),
+      comparison::holds("a1 at the highest relaxed q/p", a1_top, a1_top > 0, "> 0", "> 0"),
+      comparison::holds("a2 needed: |a2|/SE at the highest relaxed q/p", a2_sigma_top, a2_sigma_top > 2,
+                        "a2 needed for an accurate fit", "> 2 standard errors"),
+  };
+
+  // 4. Summary.
+  bool finite = std::isfinite(N0_main);
+  for (auto const& r : rows)
+    if (r.main && (!std::isfinite(r.a0) || !std::isfinite(r.a1) || !std::isfinite(r.a2) || !std::isfinite(r.N)))
+      finite = false;
+  std::ofstream js(opt.out / "summary.json");
+  polygrain::io::json_writer j(js);
+  j.begin_object().member("example", "fig05_fabric: fabric coefficients a0, a1, a2 of the branch vectors vs q/p");
+  preset.write(j);
+  j.member("counting", "interior polygons (not owning contour segments), both branch vectors of each contact")
+      .member("N0_definition", "N of the q/p = 0 state at the same p (targets 1.13)")
+      .member("N0", N0_main)
+      .member("residual_bins", static_cast<unsigned long long>(residual_bins))
+      .member("max_abs_a_below_0.4", max_a_below)
+      .member("max_abs_a1_below_0.4", max_a1_below)
+      .member("max_abs_a1_over_se_below_0.4", max_a1_sigma_below)
+      .member("isotropy_limit_q_over_p", isotropy_limit)
+      .member("slope_a0_above_0.4", a0_slope.first)
+      .member("slope_a0_above_0.4_se", a0_slope.second)
+      .member("slope_a1_above_0.4", a1_slope.first)
+      .member("slope_a1_above_0.4_se", a1_slope.second);
+  j.key("states").begin_array();
+  for (auto const& r : rows)
+    j.begin_object()
+        .member("name", r.state->point.name())
+        .member("p_Pa", r.state->point.p)
+        .member("q_over_p", r.qp())
+        .member("relaxed", r.state->relaxed)
+        .member("all_relaxed", r.state->all_relaxed)
+        .member("used_in_comparisons", r.main && r.state->relaxed && std::isfinite(r.a0))
+        .member("N0", r.N0)
+        .member("N", r.N)
+        .member("a0", r.a0)
+        .member("a0_se", r.se_a0)
+        .member("a1", r.a1)
+        .member("a1_se", r.se_a1)
+        .member("a2", r.a2)
+        .member("a2_se", r.se_a2)
+        .member("b1", r.b1)
+        .member("b2", r.b2)
+        .member("fit_rms", r.fit_rms)
+        .member("fit_rms_2term", r.fit_rms_2term)
+        .member("noise_rms", r.noise_rms)
+        .end_object();
+  j.end_array();
+  j.key("notes").begin_array();
+  for (auto const& n : notes) j.value(n);
+  j.end_array();
+  examples::write_comparisons(j, comparisons, opt.out);
+  j.end_object();
+  js << '\n';
+
+  for (auto const* r : main)
+    std::fprintf(stderr, "fig05: q/p = %.2f  N = %.3f  a0 = %.4f  a1 = %+.4f (%.4f)  a2 = %+.4f (%.4f)  b1 = %+.4f\n",
+                 r->qp(), r->N, r->a0, r->a1, r->se_a1, r->a2, r->se_a2, r->b1);
+  std::fprintf(stderr, "fig05: N0 = %.3f (paper 6.0), isotropy limit q/p = %.3f (paper 0.4)\n", N0_main,
+               isotropy_limit);
+  return finite ? 0 : 1;
+}

@@ -1,0 +1,269 @@
+// SPDX-License-Identifier: MIT
+// Fig. 11 of the paper: the yield direction φ and the flow direction ψ against q/p at p = preset.pressure, with
+// the stress–dilatancy lines φ = φ0 + φ'0 q/p and ψ = ψ0 + ψ'0 q/p by least squares with standard errors (targets
+// §1.12, §1.14, §2 Fig. 11). φ, ψ, h are the truncated-cosine fit of plastic_from_envelope over the axial-loading
+// branch of the envelope (the probes with dq ≥ 0; at q = 0 the envelope also has a lateral-loading lobe, see
+// common/plastic_states.hpp); its raw and interpolated argmax and the fit over the full circle are written beside
+// (and fitted too, for comparison). States whose reference did not relax are flagged and dropped from the fits
+// (errata 24). Writes phi_psi_vs_qp.csv, stress_dilatancy_fit.json,
+// summary.json; examples/figures/fig11_flow_rule.gp draws it.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <fstream>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "common/comparison.hpp"
+#include "common/example_cli.hpp"
+#include "common/lab_presets.hpp"
+#include "common/plastic_states.hpp"
+#include "common/state_grid.hpp"
+#include "polygrain/analysis/taylor_fits.hpp"
+#include "polygrain/io/csv_writer.hpp"
+#include "polygrain/io/json_writer.hpp"
+
+namespace analysis = polygrain::analysis;
+
+namespace {
+
+double const nan_ = std::numeric_limits<double>::quiet_NaN();
+
+/// One stress–dilatancy fit and the numbers derived from it (NaN with a note when it cannot be made).
+struct flow_fit {
+  std::string method, scope;
+  std::size_t n = 0;
+  bool ok = false;
+  std::string note;
+  analysis::stress_dilatancy_fits<double> f;
+  double qp_psi90 = nan_, qp_psi90_se = nan_;  ///< q/p where the fitted ψ = 90° (contractancy → dilatancy)
+  double psi_065 = nan_, psi_065_se = nan_;    ///< fitted ψ at q/p = 0.65
+
+  void write(polygrain::io::json_writer& j) const {
+    j.begin_object()
+        .member("method", method)
+        .member("scope", scope)
+        .member("states", n)
+        .member("ok", ok)
+        .member("note", note)
+        .member("phi0_deg", ok ? f.phi0 : nan_)
+        .member("phi0_se_deg", ok ? f.se_phi0 : nan_)
+        .member("phi1_deg", ok ? f.phi1 : nan_)
+        .member("phi1_se_deg", ok ? f.se_phi1 : nan_)
+        .member("psi0_deg", ok ? f.psi0 : nan_)
+        .member("psi0_se_deg", ok ? f.se_psi0 : nan_)
+        .member("psi1_deg", ok ? f.psi1 : nan_)
+        .member("psi1_se_deg", ok ? f.se_psi1 : nan_)
+        .member("r_squared_phi", ok ? f.r_squared_phi : nan_)
+        .member("r_squared_psi", ok ? f.r_squared_psi : nan_)
+        .member("q_over_p_at_psi90", qp_psi90)
+        .member("q_over_p_at_psi90_se", qp_psi90_se)
+        .member("psi_at_qp065_deg", psi_065)
+        .member("psi_at_qp065_se_deg", psi_065_se)
+        .end_object();
+  }
+};
+
+flow_fit fit_states(std::vector<examples::plastic_state const*> const& states, std::string const& method,
+                    std::string const& scope) {
+  flow_fit r;
+  r.method = method;
+  r.scope = scope;
+  std::vector<double> qp, phi, psi;
+  for (auto const* s : states) {
+    if (!s->usable() || (method == "fit_full_circle" && !s->analysed)) continue;
+    auto const& e = examples::extraction_of(*s, method);
+    qp.push_back(s->point.q_over_p);
+    phi.push_back(e.phi);
+    psi.push_back(e.psi);
+  }
+  r.n = qp.size();
+  if (r.n < 3) {
+    r.note = "only " + std::to_string(r.n) + " usable states (relaxed and analysed): a line with errors needs >= 3";
+    return r;
+  }
+  try {
+    r.f = analysis::stress_dilatancy_fits<double>::from(qp, phi, psi);
+    r.ok = true;
+    r.qp_psi90 = r.f.q_over_p_at_psi(90);
+    r.qp_psi90_se = r.f.q_over_p_at_psi_se(90);
+    auto const& c = r.f.psi_fit.covariance;
+    double const x = 0.65;
+    r.psi_065 = r.f.psi0 + r.f.psi1 * x;
+    r.psi_065_se = std::sqrt(std::max(0.0, c(0, 0) + 2 * x * c(0, 1) + x * x * c(1, 1)));
+  } catch (std::exception const& e) {
+    r.note = e.what();
+  }
+  return r;
+}
+
+}  // namespace
+
+static int run(int argc, char** argv) {
+  auto const opt = examples::parse_options(argc, argv, "out/fig11_flow_rule");
+  auto const preset = examples::make_lab_preset(opt);
+  auto const grid = examples::load_or_run_grid(preset, examples::grid_points(preset), opt);
+  auto const all = examples::plastic_states(grid);
+
+  std::vector<examples::plastic_state const*> main_states, every;
+  for (auto const& s : all) {
+    every.push_back(&s);
+    if (s.point.p == preset.pressure) main_states.push_back(&s);
+  }
+  std::vector<std::string> const methods = {"fit", "interpolated", "raw", "fit_full_circle"};
+
+  bool finite = false;
+  {
+    polygrain::io::csv_writer csv((opt.out / "phi_psi_vs_qp.csv").string(),
+                                  {"p", "q_over_p", "phi", "psi", "h", "method", "phi_se", "psi_se", "h_se", "relaxed",
+                                   "used_in_fit", "main_pressure"});
+    for (auto const& method : methods)
+      for (auto const* s : every) {
+        if (!s->loading_ok || (method == "fit_full_circle" && !s->analysed)) continue;
+        auto const& e = examples::extraction_of(*s, method);
+        bool const main = s->point.p == preset.pressure;
+        csv.row(s->point.p, s->point.q_over_p, e.phi, e.psi, e.h, method, e.phi_error, e.psi_error, e.h_error,
+                int(s->relaxed), int(main && s->usable()), int(main));
+      }
+    finite = std::any_of(main_states.begin(), main_states.end(), [](auto const* s) { return s->loading_ok; });
+    for (auto const* s : every)
+      if (s->loading_ok)
+        finite = finite && std::isfinite(s->loading.fit.phi) && std::isfinite(s->loading.fit.psi) &&
+                 std::isfinite(s->loading.fit.h);
+  }
+
+  // The fits: main method at the main pressure (the paper's), the argmaxes beside, and all pressures pooled.
+  std::vector<flow_fit> fits;
+  for (auto const& method : methods) fits.push_back(fit_states(main_states, method, "main pressure"));
+  fits.push_back(fit_states(every, "fit", "all pressures pooled"));
+  auto const& F = fits.front();
+  // A fit that had enough points must give finite numbers.
+  for (auto const& f : fits)
+    if (f.ok)
+      finite = finite && std::isfinite(f.f.phi0) && std::isfinite(f.f.phi1) && std::isfinite(f.f.psi0) &&
+               std::isfinite(f.f.psi1);
+
+  // Measured (not fitted) numbers: ψ at the lowest q/p of the grid (q = 0: "plastic flow already under isotropic
+  // stress"), the mean over q/p ≤ 0.1 beside, and min(φ − ψ) over the usable states.
+  double psi_lowest = nan_, qp_lowest = std::numeric_limits<double>::infinity(), psi_low_mean = 0;
+  double min_gap = std::numeric_limits<double>::infinity();
+  std::size_t n_low = 0, n_gap = 0;
+  for (auto const* s : main_states) {
+    if (!s->usable()) continue;
+    if (s->point.q_over_p < qp_lowest) {
+      qp_lowest = s->point.q_over_p;
+      psi_lowest = s->loading.fit.psi;
+    }
+    if (s->point.q_over_p <= 0.1 + 1e-9) {
+      psi_low_mean += s->loading.fit.psi;
+      ++n_low;
+    }
+    min_gap = std::min(min_gap, s->loading.fit.phi - s->loading.fit.psi);
+    ++n_gap;
+  }
+  psi_low_mean = n_low ? psi_low_mean / double(n_low) : nan_;
+  if (n_gap == 0) min_gap = qp_lowest = nan_;
+
+  {
+    std::ofstream fj(opt.out / "stress_dilatancy_fit.json");
+    polygrain::io::json_writer j(fj);
+    j.begin_object()
+        .member("model", "phi = phi0 + phi1 q/p, psi = psi0 + psi1 q/p (degrees), ordinary least squares "
+                         "(analysis::stress_dilatancy_fits); standard errors from sigma^2 (X^T X)^-1")
+        .member("p_Pa", preset.pressure)
+        .member("main_method", "fit")
+        .member("main", "fits[0]: truncated-cosine phi, psi of the loading branch (probes with dq >= 0) at the main "
+                        "pressure, relaxed states only");
+    j.key("fits").begin_array();
+    for (auto const& f : fits) f.write(j);
+    j.end_array();
+    examples::write_state_list(j, all, [&](examples::plastic_state const& s) {
+      return s.point.p == preset.pressure && s.usable();
+    });
+    j.end_object();
+    fj << '\n';
+  }
+
+  using examples::comparison;
+  std::vector<comparison> list = {
+      comparison::within("psi0 (deg), stress-dilatancy fit", F.ok ? F.f.psi0 : nan_, 46, 5, "46 ± 0.75"),
+      comparison::within("psi'0 (deg), stress-dilatancy fit", F.ok ? F.f.psi1 : nan_, 88.3, 15, "88.3 ± 0.6"),
+      comparison::within("phi0 (deg), stress-dilatancy fit", F.ok ? F.f.phi0 : nan_, 78.9, 5, "78.9 ± 0.2"),
+      comparison::within("phi'0 (deg), stress-dilatancy fit", F.ok ? F.f.phi1 : nan_, 59.1, 15, "59.1 ± 0.4"),
+      comparison::between("contractancy -> dilatancy: q/p at fitted psi = 90 deg", F.qp_psi90, 0.4, 0.6, "0.498 (≈ 0.5)"),
+      comparison::between("psi at low q/p (deg), measured at the lowest q/p of the grid", psi_lowest, 40, 52, "≈ 45"),
+      comparison::within("psi(q/p = 0.65) from the fit (deg)", F.psi_065, 103.4, 8),
+      comparison::holds("non-associated flow: min over q/p of phi - psi (deg), measured", min_gap,
+                        std::isfinite(min_gap) && min_gap > 5, "phi != psi for all q/p", "> 5"),
+  };
+
+  std::ofstream js(opt.out / "summary.json");
+  polygrain::io::json_writer j(js);
+  j.begin_object().member("example", "fig11_flow_rule: yield and flow directions vs q/p with stress-dilatancy fits");
+  preset.write(j);
+  j.member("phi_method", "truncated-cosine least-squares fit (targets 1.12) over the axial-loading branch (probes with "
+                         "dq >= 0); raw and interpolated argmax and the full-circle fit beside")
+      .member("fit_ok", F.ok)
+      .member("fit_note", F.note)
+      .member("fit_states", F.n)
+      .member("phi0_deg", F.ok ? F.f.phi0 : nan_)
+      .member("phi0_se_deg", F.ok ? F.f.se_phi0 : nan_)
+      .member("phi1_deg", F.ok ? F.f.phi1 : nan_)
+      .member("phi1_se_deg", F.ok ? F.f.se_phi1 : nan_)
+      .member("psi0_deg", F.ok ? F.f.psi0 : nan_)
+      .member("psi0_se_deg", F.ok ? F.f.se_psi0 : nan_)
+      .member("psi1_deg", F.ok ? F.f.psi1 : nan_)
+      .member("psi1_se_deg", F.ok ? F.f.se_psi1 : nan_)
+      .member("r_squared_phi", F.ok ? F.f.r_squared_phi : nan_)
+      .member("r_squared_psi", F.ok ? F.f.r_squared_psi : nan_)
+      .member("q_over_p_at_psi90", F.qp_psi90)
+      .member("q_over_p_at_psi90_se", F.qp_psi90_se)
+      .member("psi_at_qp065_deg", F.psi_065)
+      .member("psi_at_qp065_se_deg", F.psi_065_se)
+      .member("psi_lowest_qp_measured_deg", psi_lowest)
+      .member("lowest_qp", qp_lowest)
+      .member("psi_mean_qp_le_0.1_measured_deg", psi_low_mean)
+      .member("min_phi_minus_psi_measured_deg", min_gap);
+  j.key("fits").begin_array();
+  for (auto const& f : fits) f.write(j);
+  j.end_array();
+  examples::write_state_list(j, all, [&](examples::plastic_state const& s) {
+    return s.point.p == preset.pressure && s.usable();
+  });
+  examples::write_comparisons(j, list, opt.out);
+  j.end_object();
+  js << '\n';
+
+  std::fprintf(stderr, "fig11: %zu usable states at p = %.0f kPa\n", F.n, preset.pressure / 1e3);
+  for (auto const* s : main_states)
+    if (s->loading_ok)
+      std::fprintf(stderr,
+                   "  q/p = %.2f%s: phi = %.1f (raw %.1f, interp %.1f, full circle %.1f), psi = %.1f (raw %.1f, interp "
+                   "%.1f, full circle %.1f), lobe ratio %.3f\n",
+                   s->point.q_over_p, s->relaxed ? "" : " (not relaxed, dropped)", s->loading.fit.phi,
+                   s->loading.raw.phi, s->loading.interpolated.phi, s->analysed ? s->plastic.fit.phi : nan_,
+                   s->loading.fit.psi, s->loading.raw.psi, s->loading.interpolated.psi,
+                   s->analysed ? s->plastic.fit.psi : nan_, s->lobe_ratio);
+    else
+      std::fprintf(stderr, "  q/p = %.2f: not analysed: %s\n", s->point.q_over_p, examples::note_of(*s).c_str());
+  if (F.ok)
+    std::fprintf(stderr,
+                 "fig11: phi = %.1f(%.1f) + %.1f(%.1f) q/p [paper 78.9 + 59.1], psi = %.1f(%.1f) + %.1f(%.1f) q/p "
+                 "[paper 46 + 88.3]; psi = 90 at q/p = %.3f; psi(0.65) = %.1f\n",
+                 F.f.phi0, F.f.se_phi0, F.f.phi1, F.f.se_phi1, F.f.psi0, F.f.se_psi0, F.f.psi1, F.f.se_psi1,
+                 F.qp_psi90, F.psi_065);
+  else
+    std::fprintf(stderr, "fig11: no stress-dilatancy fit: %s\n", F.note.c_str());
+  return finite ? 0 : 1;
+}
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (std::exception const& e) {
+    std::fprintf(stderr, "fig11_flow_rule: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,228 @@
+// SPDX-License-Identifier: MIT
+// Fig. 12 of the paper: contact forces and orientation roses at p = preset.pressure for q/p = 0.1, 0.35, 0.65 (the
+// nearest state of the shared grid where one of these is missing): the scatter f_t/⟨f_n⟩ against f_n/⟨f_n⟩ with
+// the Coulomb lines |f_t| = μ f_n, the rose Ω(ϕ) of all and Ω^s(ϕ) of sliding branch vectors, the sliding fraction
+// n_s and the mean folded orientation of the sliding branch vectors, from which the paper derives a crude flow
+// direction ψ = atan2(1 + tan(90° − m), 1 − tan(90° − m)) ≈ 97° (targets §2 Fig. 12, §1.13, §3).
+// Writes forces_qp<target>.csv, roses_qp<target>.csv, fig12_states.csv and summary.json;
+// examples/figures/fig12_force_distributions.gp draws it.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "common/comparison.hpp"
+#include "common/example_cli.hpp"
+#include "common/lab_presets.hpp"
+#include "common/state_grid.hpp"
+#include "polygrain/analysis/fabric.hpp"
+#include "polygrain/analysis/force_statistics.hpp"
+#include "polygrain/io/csv_writer.hpp"
+#include "polygrain/io/json_writer.hpp"
+
+namespace analysis = polygrain::analysis;
+using fabric = analysis::fabric<double>;
+using forces = analysis::force_statistics<double>;
+
+namespace {
+
+constexpr std::size_t rose_bins = 36;
+constexpr double deg = fabric::pi / 180;
+
+std::string qp_label(double qp) {
+  char b[32];
+  std::snprintf(b, sizeof b, "qp%.2f", qp);
+  return b;
+}
+
+/// The paper's crude flow direction from the mean folded sliding orientation m (degrees from x̂1): sliding at
+/// 90° − m from the vertical gives ψ = atan2(1 + tan(90° − m), 1 − tan(90° − m)) (targets §2 Fig. 12: m = 38° → 97°).
+double crude_psi_deg(double m) {
+  double const t = std::tan((90 - m) * deg);
+  return std::atan2(1 + t, 1 - t) / deg;
+}
+
+struct panel {
+  double target = 0;
+  examples::grid_state const* state = nullptr;
+  forces f;
+  fabric fab;
+  double coulomb_on_line = 0;  ///< fraction of sliding contacts with |ft_e| = μ fn_e (to 1e-6): plumbing check
+  double crude_psi = 0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  auto const opt = examples::parse_options(argc, argv, "out/fig12_force_distributions");
+  auto const preset = examples::make_lab_preset(opt);
+  auto const grid = examples::load_or_run_grid(preset, examples::grid_points(preset), opt);
+  double const mu = preset.protocol.material.mu;
+
+  // The states at the main pressure; N0 := N at q = 0 there (targets §1.13).
+  std::vector<examples::grid_state const*> at_p;
+  examples::grid_state const* zero = nullptr;
+  for (auto const& s : grid) {
+    if (std::abs(s.point.p - preset.pressure) > 1e-9 * preset.pressure) continue;
+    at_p.push_back(&s);
+    if (s.point.q_over_p == 0 && zero == nullptr) zero = &s;
+  }
+  if (zero == nullptr) {
+    std::fprintf(stderr, "fig12: the grid has no q/p = 0 state at p = %g Pa\n", preset.pressure);
+    return 1;
+  }
+  double const N0 = fabric::from_records(zero->contacts, zero->on_contour, 1.0).coordination();
+
+  std::vector<panel> panels;
+  std::string notes;
+  for (double target : {0.1, 0.35, 0.65}) {
+    panel pn;
+    pn.target = target;
+    for (auto const* s : at_p)
+      if (pn.state == nullptr ||
+          std::abs(s->point.q_over_p - target) < std::abs(pn.state->point.q_over_p - target) - 1e-12)
+        pn.state = s;
+    auto const& s = *pn.state;
+    if (std::abs(s.point.q_over_p - target) > 1e-9)
+      notes += "q/p = " + examples::comparison::number(target) + " is not in the grid: the nearest state q/p = " +
+               examples::comparison::number(s.point.q_over_p) + " is used; ";
+    if (!s.relaxed) notes += "the state " + s.point.name() + " did not relax (flagged); ";
+    pn.f = forces::from_records(s.contacts, s.on_contour, mu);
+    pn.fab = fabric::from_records(s.contacts, s.on_contour, N0, rose_bins / 2);
+    std::size_t sliding = 0, on_line = 0;
+    for (auto const& r : pn.f.rows)
+      if (r.sliding) {
+        ++sliding;
+        if (std::abs(r.coulomb_ratio - 1) <= 1e-6) ++on_line;
+      }
+    pn.coulomb_on_line = sliding == 0 ? std::numeric_limits<double>::quiet_NaN() : double(on_line) / double(sliding);
+    pn.crude_psi = crude_psi_deg(pn.fab.sliding_mean_folded_deg);
+    panels.push_back(std::move(pn));
+  }
+
+  // Outputs, named after the paper's q/p (the state actually used is in fig12_states.csv and summary.json).
+  polygrain::io::csv_writer idx((opt.out / "fig12_states.csv").string(),
+                                {"label", "target_q_over_p", "state_q_over_p", "relaxed", "mu", "N0", "a0", "a1",
+                                 "a2", "c0", "c1", "c2", "n_s", "sliding_mean_folded_deg", "mean_fn_N_per_m"});
+  for (auto const& pn : panels) {
+    std::string const label = qp_label(pn.target);
+    auto const& s = *pn.state;
+    {
+      polygrain::io::csv_writer csv((opt.out / ("forces_" + label + ".csv")).string(),
+                                    {"i", "j", "fn_over_mean", "ft_over_mean", "sliding", "phi_deg", "coulomb_ratio"});
+      for (auto const& r : pn.f.rows) csv.row(r.i, r.j, r.fn, r.ft, int(r.sliding), r.phi_deg, r.coulomb_ratio);
+    }
+    {
+      auto const all = fabric::histogram(s.contacts, s.on_contour, rose_bins, analysis::rose_range::full_turn);
+      auto const sl = fabric::histogram(s.contacts, s.on_contour, rose_bins, analysis::rose_range::full_turn, true);
+      polygrain::io::csv_writer csv((opt.out / ("roses_" + label + ".csv")).string(),
+                                    {"phi_lo_deg", "phi_hi_deg", "phi_mid_deg", "omega", "omega_sliding", "omega_fit",
+                                     "omega_sliding_fit"});
+      double const w = 360.0 / double(rose_bins);
+      for (std::size_t k = 0; k < rose_bins; ++k) {
+        double const mid = (double(k) + 0.5) * w;
+        csv.row(double(k) * w, double(k + 1) * w, mid, all[k], sl[k], pn.fab.omega(mid), pn.fab.omega_sliding(mid));
+      }
+    }
+    idx.row(label, pn.target, s.point.q_over_p, int(s.relaxed), mu, N0, pn.fab.a0, pn.fab.a1, pn.fab.a2, pn.fab.c0,
+            pn.fab.c1, pn.fab.c2, pn.fab.sliding_fraction(), pn.fab.sliding_mean_folded_deg, pn.f.mean_fn);
+  }
+
+  // Comparisons (targets §3): the mean folded sliding orientation near failure 38° ± 5°, the crude ψ 97° ± 8°;
+  // n_s grows with q/p; at low q/p the sliding branch vectors are ⟂ to the load (folded mean > 45°).
+  auto tag = [](panel const& pn) {
+    std::string t;
+    if (std::abs(pn.state->point.q_over_p - pn.target) > 1e-9)
+      t += " [nearest state q/p = " + examples::comparison::number(pn.state->point.q_over_p) + "]";
+    if (!pn.state->relaxed) t += " [state not relaxed]";
+    return t;
+  };
+  auto const& lo = panels[0];
+  auto const& mid = panels[1];
+  auto const& hi = panels[2];
+  double const ns_lo = lo.fab.sliding_fraction(), ns_mid = mid.fab.sliding_fraction(), ns_hi = hi.fab.sliding_fraction();
+  bool const distinct = lo.state != mid.state && mid.state != hi.state;
+  using examples::comparison;
+  std::vector<comparison> const comparisons = {
+      comparison::within("mean folded orientation of sliding branch vectors at q/p = 0.65 (deg from x1)" + tag(hi),
+                         hi.fab.sliding_mean_folded_deg, 38, 5),
+      comparison::within("crude flow direction psi = atan2(1 + tan(90 - m), 1 - tan(90 - m)) at q/p = 0.65 (deg)" +
+                             tag(hi),
+                         hi.crude_psi, 97, 8),
+      comparison::holds("n_s grows with q/p: n_s(0.1) < n_s(0.35) < n_s(0.65), n_s(0.65) quoted" + tag(lo) + tag(mid) +
+                            tag(hi),
+                        ns_hi, distinct && ns_lo < ns_mid && ns_mid < ns_hi, "n_s grows with q/p", "strictly increasing"),
+      comparison::holds("sliding branch vectors perpendicular to the load at q/p = 0.1: folded mean (deg)" + tag(lo),
+                        lo.fab.sliding_mean_folded_deg, lo.fab.sliding_mean_folded_deg > 45, "perpendicular to load",
+                        "> 45"),
+  };
+
+  bool finite = std::isfinite(N0);
+  for (auto const& pn : panels)
+    finite = finite && std::isfinite(pn.f.mean_fn) && std::isfinite(pn.fab.a0) && std::isfinite(pn.fab.c0) &&
+             std::isfinite(pn.fab.sliding_fraction());
+  std::ofstream js(opt.out / "summary.json");
+  polygrain::io::json_writer j(js);
+  j.begin_object().member("example", "fig12_force_distributions: force scatter and roses at q/p = 0.1, 0.35, 0.65");
+  preset.write(j);
+  j.member("mu", mu)
+      .member("N0", N0)
+      .member("N0_definition", "coordination of the interior polygons at q/p = 0, same p (targets 1.13)")
+      .member("rose_bins", static_cast<unsigned long long>(rose_bins))
+      .member("orientation_definition",
+              "phi_fold = min(|phi mod 180|, 180 - |phi mod 180|) averaged over the interior ends of sliding contacts")
+      .member("crude_psi_definition", "atan2(1 + tan(90 deg - m), 1 - tan(90 deg - m)), m = mean folded orientation")
+      .member("note", notes);
+  j.key("states").begin_array();
+  for (auto const& pn : panels) {
+    auto const& s = *pn.state;
+    j.begin_object()
+        .member("target_q_over_p", pn.target)
+        .member("state", s.point.name())
+        .member("state_q_over_p", s.point.q_over_p)
+        .member("probed", s.point.probed)
+        .member("relaxed", s.relaxed)
+        .member("sigma11_Pa", s.sigma11)
+        .member("sigma22_Pa", s.sigma22)
+        .member("contacts_selected", static_cast<unsigned long long>(pn.f.contacts()))
+        .member("mean_fn_N_per_m", pn.f.mean_fn)
+        .member("mean_abs_ft_over_mean_fn", pn.f.mean_abs_ft)
+        .member("max_fn_over_mean", pn.f.max_fn)
+        .member("sliding_contact_fraction", pn.f.sliding_fraction)
+        .member("coulomb_fraction", pn.f.coulomb_fraction)
+        .member("sliding_on_coulomb_line_fraction", pn.coulomb_on_line)
+        .member("n_s", pn.fab.sliding_fraction())
+        .member("a0", pn.fab.a0)
+        .member("a1", pn.fab.a1)
+        .member("a1_se", pn.fab.se_a1)
+        .member("a2", pn.fab.a2)
+        .member("a2_se", pn.fab.se_a2)
+        .member("c0", pn.fab.c0)
+        .member("c0_se", pn.fab.se_c0)
+        .member("c1", pn.fab.c1)
+        .member("c1_se", pn.fab.se_c1)
+        .member("c2", pn.fab.c2)
+        .member("c2_se", pn.fab.se_c2)
+        .member("sliding_branch_vectors", static_cast<unsigned long long>(pn.fab.sliding_branch_vectors))
+        .member("mean_folded_deg", pn.fab.mean_folded_deg)
+        .member("sliding_mean_folded_deg", pn.fab.sliding_mean_folded_deg)
+        .member("crude_psi_deg", pn.crude_psi)
+        .end_object();
+  }
+  j.end_array();
+  examples::write_comparisons(j, comparisons, opt.out);
+  j.end_object();
+  js << '\n';
+
+  for (auto const& pn : panels)
+    std::fprintf(stderr,
+                 "fig12: q/p = %.2f (state %.2f%s): %zu contacts, n_s = %.3f, c1 = %.3f, sliding mean folded = %.1f "
+                 "deg, crude psi = %.1f deg, sliding on the Coulomb line %.0f %%\n",
+                 pn.target, pn.state->point.q_over_p, pn.state->relaxed ? "" : ", not relaxed", pn.f.contacts(),
+                 pn.fab.sliding_fraction(), pn.fab.c1, pn.fab.sliding_mean_folded_deg, pn.crude_psi,
+                 100 * pn.coulomb_on_line);
+  if (!notes.empty()) std::fprintf(stderr, "fig12: %s\n", notes.c_str());
+  return finite ? 0 : 1;
+}

@@ -1,0 +1,214 @@
+// SPDX-License-Identifier: MIT
+// Fig. 13 of the paper: the fabric of the sliding contacts, Ω^s(ϕ) = (N0/2π)[c0 + c1 cos2ϕ + c2 cos4ϕ], against q/p
+// at p = 160 kPa, with N_s = c0·N0 (sliding branch vectors per interior polygon) and n_s = N_s/N (targets §2
+// Fig. 13, §1.13). Interior polygons only; N0 = N of the q/p = 0 state at the same p (the c's are normalised by it).
+// Writes sliding_fabric_vs_qp.csv, summary.json, comparisons.tsv; examples/figures/fig13_sliding_fabric.gp draws it.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "common/comparison.hpp"
+#include "common/example_cli.hpp"
+#include "common/lab_presets.hpp"
+#include "common/state_grid.hpp"
+#include "polygrain/analysis/contact_statistics.hpp"
+#include "polygrain/analysis/fabric.hpp"
+#include "polygrain/analysis/least_squares.hpp"
+#include "polygrain/core/error.hpp"
+#include "polygrain/io/csv_writer.hpp"
+#include "polygrain/io/json_writer.hpp"
+
+namespace analysis = polygrain::analysis;
+using examples::comparison;
+
+namespace {
+
+double const kNaN = std::numeric_limits<double>::quiet_NaN();
+double const low_q_over_p = 0.2;  // "low q/p" for the sign of c1: 0 < q/p ≤ 0.2
+
+bool same_pressure(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); }
+
+/// One row of sliding_fabric_vs_qp.csv.
+struct row {
+  examples::grid_state const* state = nullptr;
+  bool main = false;  ///< p = preset.pressure
+  double N0 = kNaN, N = kNaN, Ns = kNaN, ns = kNaN, a0 = kNaN;
+  std::size_t bodies = 0, sliding_ends = 0;
+  double c0 = kNaN, c1 = kNaN, c2 = kNaN, d1 = kNaN, d2 = kNaN;
+  double se_c0 = kNaN, se_c1 = kNaN, se_c2 = kNaN, se_d1 = kNaN, se_d2 = kNaN;
+  double sliding_fold_deg = kNaN;
+  double qp() const { return state->point.q_over_p; }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  auto const opt = examples::parse_options(argc, argv, "out/fig13_sliding_fabric");
+  auto const preset = examples::make_lab_preset(opt);
+  auto const grid = examples::load_or_run_grid(preset, examples::grid_points(preset), opt);
+  std::vector<std::string> notes;
+
+  // 1. The states sorted by (p, q/p); N0 per pressure = N (interior polygons) of the q/p = 0 state at that p.
+  std::vector<examples::grid_state const*> order;
+  for (auto const& s : grid) order.push_back(&s);
+  std::stable_sort(order.begin(), order.end(), [](auto const* a, auto const* b) {
+    return a->point.p != b->point.p ? a->point.p < b->point.p : a->point.q_over_p < b->point.q_over_p;
+  });
+  std::vector<std::pair<double, double>> N0_at;  // (p, N0)
+  for (auto const* s : order) {
+    if (!N0_at.empty() && same_pressure(N0_at.back().first, s->point.p)) continue;
+    double N0 = kNaN;
+    for (auto const* z : order)
+      if (same_pressure(z->point.p, s->point.p) && z->point.q_over_p == 0) {
+        if (!z->relaxed) notes.push_back("N0 at " + z->point.name() + " comes from a state that did not relax");
+        N0 = analysis::contact_statistics::from_records(z->contacts, z->on_contour).coordination();
+        break;
+      }
+    if (!std::isfinite(N0))
+      notes.push_back("no q/p = 0 state at p = " + comparison::number(s->point.p / 1e3) +
+                      " kPa: no N0, no fabric there");
+    N0_at.emplace_back(s->point.p, N0);
+  }
+  auto N0_of = [&](double p) {
+    for (auto const& [pp, n0] : N0_at)
+      if (same_pressure(pp, p)) return n0;
+    return kNaN;
+  };
+
+  // 2. The sliding fabric of every state.
+  std::vector<row> rows;
+  for (auto const* s : order) {
+    row r;
+    r.state = s;
+    r.main = same_pressure(s->point.p, preset.pressure);
+    r.N0 = N0_of(s->point.p);
+    if (!s->relaxed)
+      notes.push_back(s->point.name() + " did not relax: flagged (relaxed = 0 in the CSV), used in no comparison");
+    try {
+      if (!(r.N0 > 0)) throw polygrain::invalid_argument("no N0 at this pressure");
+      auto const f = analysis::fabric<double>::from_records(s->contacts, s->on_contour, r.N0);
+      r.N = f.coordination();
+      r.bodies = f.counted_bodies;
+      r.sliding_ends = f.sliding_branch_vectors;
+      r.Ns = double(f.sliding_branch_vectors) / double(f.counted_bodies);
+      r.ns = f.sliding_fraction();
+      r.a0 = f.a0;
+      r.c0 = f.c0, r.c1 = f.c1, r.c2 = f.c2, r.d1 = f.d1, r.d2 = f.d2;
+      r.se_c0 = f.se_c0, r.se_c1 = f.se_c1, r.se_c2 = f.se_c2, r.se_d1 = f.se_d1, r.se_d2 = f.se_d2;
+      r.sliding_fold_deg = f.sliding_mean_folded_deg;
+    } catch (polygrain::error const& e) {
+      notes.push_back(s->point.name() + ": no fabric (" + e.what() + ")");
+    }
+    rows.push_back(r);
+  }
+
+  {
+    std::string const file = (opt.out / "sliding_fabric_vs_qp.csv").string();
+    // clang-format off
+    polygrain::io::csv_writer csv(file, {"p", "q_over_p", "main", "relaxed", "all_relaxed", "interior_polygons",
+                                         "sliding_ends", "N0", "N", "N_s", "n_s", "c0", "se_c0", "c1", "se_c1", "c2",
+                                         "se_c2", "d1", "se_d1", "d2", "se_d2", "sliding_mean_folded_deg"});
+    // clang-format on
+    for (auto const& r : rows)
+      csv.row(r.state->point.p, r.qp(), int(r.main), int(r.state->relaxed), int(r.state->all_relaxed), r.bodies,
+              r.sliding_ends, r.N0, r.N, r.Ns, r.ns, r.c0, r.se_c0, r.c1, r.se_c1, r.c2, r.se_c2, r.d1, r.se_d1, r.d2,
+              r.se_d2, r.sliding_fold_deg);
+  }
+
+  // 3. The paper's expectations, on the relaxed states at p = preset.pressure.
+  std::vector<row const*> main;
+  for (auto const& r : rows)
+    if (r.main && r.state->relaxed && std::isfinite(r.c0)) main.push_back(&r);
+  // c1 < 0 at low q/p: the largest c1 over the states with 0 < q/p ≤ 0.2 that have sliding contacts.
+  double max_c1_low = kNaN;
+  std::size_t low_states = 0;
+  for (auto const* r : main)
+    if (r->qp() > 0 && r->qp() <= low_q_over_p + 1e-9 && r->sliding_ends > 0) {
+      max_c1_low = low_states++ == 0 ? r->c1 : std::max(max_c1_low, r->c1);
+    }
+  if (low_states == 0) notes.push_back("no relaxed state with 0 < q/p <= 0.2 and sliding contacts: c1 check is NaN");
+  // c0 rises with q/p: least-squares slope over all relaxed states at the main pressure (chord for 2 states).
+  double c0_slope = kNaN, c0_slope_se = kNaN;
+  {
+    std::vector<double> x, y;
+    for (auto const* r : main) {
+      x.push_back(r->qp());
+      y.push_back(r->c0);
+    }
+    if (x.size() == 2) {
+      c0_slope = (y[1] - y[0]) / (x[1] - x[0]);
+    } else if (x.size() > 2) {
+      try {
+        auto const fit = analysis::fit_linear(x, y);
+        c0_slope = fit.beta(1);
+        c0_slope_se = fit.standard_error(1);
+      } catch (polygrain::error const& e) {
+        notes.push_back(std::string("c0 slope: fit failed (") + e.what() + ")");
+      }
+    }
+    if (x.size() < 3) notes.push_back("fewer than 3 relaxed states: the c0 slope is a chord or NaN");
+  }
+  std::vector<comparison> comparisons{
+      comparison::holds("c1 at low q/p (max over 0 < q/p <= 0.2): sliding branch vectors perpendicular to the load",
+                        max_c1_low, max_c1_low < 0, "c1 < 0", "< 0"),
+      comparison::holds("c0 rises with q/p: slope dc0/d(q/p)", c0_slope, c0_slope > 0, "rises", "> 0"),
+  };
+
+  // 4. Summary.
+  double const N0_main = N0_of(preset.pressure);
+  bool finite = std::isfinite(N0_main);
+  for (auto const& r : rows)
+    if (r.main && (!std::isfinite(r.c0) || !std::isfinite(r.c1) || !std::isfinite(r.c2) || !std::isfinite(r.ns)))
+      finite = false;
+  std::ofstream js(opt.out / "summary.json");
+  polygrain::io::json_writer j(js);
+  j.begin_object().member("example", "fig13_sliding_fabric: fabric c0, c1, c2 of the sliding contacts vs q/p");
+  preset.write(j);
+  j.member("counting", "interior polygons (not owning contour segments), both branch vectors of each contact")
+      .member("N0_definition", "N of the q/p = 0 state at the same p (targets 1.13); c0, c1, c2 are divided by it")
+      .member("N0", N0_main)
+      .member("max_c1_low_q_over_p", max_c1_low)
+      .member("slope_c0", c0_slope)
+      .member("slope_c0_se", c0_slope_se);
+  j.key("states").begin_array();
+  for (auto const& r : rows)
+    j.begin_object()
+        .member("name", r.state->point.name())
+        .member("p_Pa", r.state->point.p)
+        .member("q_over_p", r.qp())
+        .member("relaxed", r.state->relaxed)
+        .member("all_relaxed", r.state->all_relaxed)
+        .member("used_in_comparisons", r.main && r.state->relaxed && std::isfinite(r.c0))
+        .member("N", r.N)
+        .member("N_s", r.Ns)
+        .member("n_s", r.ns)
+        .member("c0", r.c0)
+        .member("c0_se", r.se_c0)
+        .member("c1", r.c1)
+        .member("c1_se", r.se_c1)
+        .member("c2", r.c2)
+        .member("c2_se", r.se_c2)
+        .member("d1", r.d1)
+        .member("d2", r.d2)
+        .member("sliding_mean_folded_deg", r.sliding_fold_deg)
+        .end_object();
+  j.end_array();
+  j.key("notes").begin_array();
+  for (auto const& n : notes) j.value(n);
+  j.end_array();
+  examples::write_comparisons(j, comparisons, opt.out);
+  j.end_object();
+  js << '\n';
+
+  for (auto const* r : main)
+    std::fprintf(stderr, "fig13: q/p = %.2f  N_s = %.3f  n_s = %.3f  c0 = %.4f  c1 = %+.4f (%.4f)  c2 = %+.4f (%.4f)\n",
+                 r->qp(), r->Ns, r->ns, r->c0, r->c1, r->se_c1, r->c2, r->se_c2);
+  std::fprintf(stderr, "fig13: max c1 at 0 < q/p <= 0.2 = %+.4f (paper: < 0), slope dc0/d(q/p) = %.4f (paper: > 0)\n",
+               max_c1_low, c0_slope);
+  return finite ? 0 : 1;
+}

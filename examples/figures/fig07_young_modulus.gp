@@ -1,0 +1,34 @@
+# Fig. 7: Young's modulus E against the internal variable a = 1 - a0 (every probed state of every pressure),
+# with the linear Taylor fit E = E(0) + E'(0) a of taylor_fits.json.
+# usage: gnuplot -e "outdir='DIR'" examples/figures/fig07_young_modulus.gp   (reads DIR/stiffness_vs_a.csv,
+# DIR/taylor_fits.json)
+if (!exists("outdir")) outdir = "out/fig07_young_modulus"
+set terminal pngcairo size 1100,800 font "sans,12"
+set output outdir."/fig07_young_modulus.png"
+set datafile separator ","
+csv = outdir."/stiffness_vs_a.csv"
+json = outdir."/taylor_fits.json"
+jnum(k) = real(system(sprintf("v=$(grep -o '\"%s\":[^,}]*' '%s' | head -1 | sed 's/.*://; s/null/NaN/'); echo ${v:-NaN}", k, json)))
+E0 = jnum("E0"); E1 = jnum("E1"); sE0 = jnum("E0_se"); sE1 = jnum("E1_se"); R2 = jnum("R2_E")
+pressures = system("awk -F, 'NR>1{print $1}' ".csv." | sort -g -u | tr '\\n' ' '")
+np = words(pressures)
+unrelaxed = system("awk -F, 'NR>1 && $20==0 {printf \"%.0f/%.2f  \", $1/1e3, $2}' ".csv)
+if (strlen(unrelaxed) > 0) set label 9 "not relaxed (not probed, not fitted), p (kPa)/q/p:  ".unrelaxed at graph 0.0, graph -0.13 font ",9" tc rgb "#aa0000"
+set bmargin 6
+# x range: the states of the fit (the unrelaxed ones have a but no E, nu, alpha)
+amin = real(system("awk -F, 'NR>1 && $22==1 {if (n==0 || $3<m) m=$3; n++} END {print (n ? m : 0)}' ".csv))
+amax = real(system("awk -F, 'NR>1 && $22==1 {if (n==0 || $3>m) m=$3; n++} END {print (n ? m : 1)}' ".csv))
+set xrange [amin - 0.1*(amax - amin) - 0.005 : amax + 0.1*(amax - amin) + 0.005]
+set title sprintf("Fig. 7: E(a) = E(0) + E'(0) a;  E(0) = %.1f +- %.1f MPa,  E'(0) = %.0f +- %.0f MPa,  R^2 = %.3f", \
+                  E0/1e6, sE0/1e6, E1/1e6, sE1/1e6, R2)
+set xlabel "a = 1 - a_0 = (N_0 - N)/N_0"
+set ylabel "E (MPa)"
+set key top right box opaque
+set grid
+set offsets 0, 0, graph 0.05, graph 0.05
+colors = "#1f77b4 #d62728 #2ca02c #9467bd #ff7f0e"
+plot for [i=1:np] csv u ($1 == real(word(pressures, i)) ? $3 : NaN):($4/1e6):($12/1e6) w yerrorbars \
+       pt 7 ps 1.3 lc rgb word(colors, (i-1)%5+1) t sprintf("p = %.0f kPa", real(word(pressures, i))/1e3), \
+     csv u ($4 == $4 ? $3 : NaN):($4/1e6):(sprintf("%.1f", $2)) w labels offset 1.2,0.7 font ",9" tc rgb "#555555" notitle, \
+     csv u ($22 == 0 && $4 == $4 ? $3 : NaN):($4/1e6) w p pt 6 ps 3 lc rgb "black" t "dropped from the fit", \
+     (E0 + E1*x)/1e6 w l lw 2 lc rgb "black" t "linear fit"
