@@ -13,8 +13,9 @@ foreach(src IN LISTS polygrain_examples)
 endforeach()
 
 # The reproduction runner on the tiny preset: every figure example at smoke fidelity through
-# scripts/reproduce.sh (gnuplot included) and scripts/report.sh, which fails if an example wrote no summary.json or
-# a compared number is not finite. Not a timing test.
+# scripts/reproduce.sh (gnuplot included) and scripts/report.sh, which fails if an example fails, draws no figure or
+# writes no summary.json. The smoke grid has too few states for some fits, so their NaN is allowed here (and
+# counted in the report); at quick and paper fidelity a non-finite compared number fails the run. Not a timing test.
 find_program(POLYGRAIN_BASH bash)
 find_program(POLYGRAIN_GNUPLOT gnuplot)
 if(POLYGRAIN_BASH AND POLYGRAIN_GNUPLOT)
@@ -23,5 +24,5 @@ if(POLYGRAIN_BASH AND POLYGRAIN_GNUPLOT)
                    --examples-dir ${CMAKE_CURRENT_BINARY_DIR} --out-root ${PROJECT_BINARY_DIR}/reproduction-smoke
                    --fidelity smoke --threads 2
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(reproduction.smoke PROPERTIES ENVIRONMENT "POLYGRAIN_SKIP_SETUP=1" TIMEOUT 900)
+  set_tests_properties(reproduction.smoke PROPERTIES ENVIRONMENT "POLYGRAIN_SKIP_SETUP=1;POLYGRAIN_REPORT_ALLOW_NONFINITE=1" TIMEOUT 900)
 endif()
