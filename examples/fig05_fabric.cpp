@@ -16,6 +16,7 @@
 #include "common/comparison.hpp"
 #include "common/example_cli.hpp"
 #include "common/lab_presets.hpp"
+#include "common/coordination_references.hpp"
 #include "common/state_grid.hpp"
 #include "polygrain/analysis/contact_statistics.hpp"
 #include "polygrain/analysis/fabric.hpp"
@@ -88,31 +89,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> notes;
 
   // 1. The states sorted by (p, q/p); N0 per pressure = N (interior polygons) of the q/p = 0 state at that p.
-  std::vector<examples::grid_state const*> order;
-  for (auto const& s : grid) order.push_back(&s);
-  std::stable_sort(order.begin(), order.end(), [](auto const* a, auto const* b) {
-    return a->point.p != b->point.p ? a->point.p < b->point.p : a->point.q_over_p < b->point.q_over_p;
-  });
-  std::vector<std::pair<double, double>> N0_at;  // (p, N0)
-  for (auto const* s : order) {
-    if (!N0_at.empty() && same_pressure(N0_at.back().first, s->point.p)) continue;
-    double N0 = kNaN;
-    for (auto const* z : order)
-      if (same_pressure(z->point.p, s->point.p) && z->point.q_over_p == 0) {
-        if (!z->relaxed) notes.push_back("N0 at " + z->point.name() + " comes from a state that did not relax");
-        N0 = analysis::contact_statistics::from_records(z->contacts, z->on_contour).coordination();
-        break;
-      }
-    if (!std::isfinite(N0))
-      notes.push_back("no q/p = 0 state at p = " + comparison::number(s->point.p / 1e3) +
-                      " kPa: no N0, no fabric there");
-    N0_at.emplace_back(s->point.p, N0);
-  }
-  auto N0_of = [&](double p) {
-    for (auto const& [pp, n0] : N0_at)
-      if (same_pressure(pp, p)) return n0;
-    return kNaN;
-  };
+  auto const references = examples::coordination_references(grid, notes);
+  auto const& order = references.order;
+  auto N0_of = [&](double p) { return references.N0_of(p); };
 
   // 2. The fabric of every state.
   std::vector<row> rows;
