@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The paper's calibration biaxial test (targets §2, last paragraph; errata 24): a Voronoi sample compressed to
+// The paper's calibration biaxial test (docs/model.md §2, last paragraph; errata 24): a Voronoi sample compressed to
 // σ1 = σ3 = p0, then σ3 held while σ1 rises in relaxed steps until a step finds no equilibrium. Reports E_init,
 // ν_init, the friction angle and the dilatancy angle against the paper. Writes biaxial.csv and summary.json
 // (docs/examples/biaxial_calibration.md).
@@ -240,7 +240,7 @@ int main(int argc, char** argv) {
     if (steps[i].relaxed) stable.push_back(&steps[i]);
   double const nan = std::numeric_limits<double>::quiet_NaN();
   // Initial moduli from the first step (secant from the isotropic state): compression-positive axial strain
-  // Δε_a = −Δε11 and volumetric strain Δε_v = −(Δε11 + Δε22). 2D convention of the targets (§1.11, errata 7):
+  // Δε_a = −Δε11 and volumetric strain Δε_v = −(Δε11 + Δε22). 2D convention of the (docs/model.md §1.11, errata 7):
   // Δε_a = Δσ1/E, Δε_v = (1 − ν)Δσ1/E, i.e. ν = 1 − Δε_v/Δε_a = −Δε22/Δε11.
   double E = nan, nu = nan, nu2 = nan;
   if (!stable.empty() && stable.front()->step == 1) {
@@ -345,7 +345,7 @@ int main(int argc, char** argv) {
   polygrain::io::json_writer j(js);
   j.begin_object()
       .member("example",
-              "biaxial_calibration: stress-controlled biaxial test at constant sigma3 (targets §2, errata 24)");
+              "biaxial_calibration: stress-controlled biaxial test at constant sigma3 (docs/model.md §2, errata 24)");
   preset.write(j);
   j.member("p0_Pa", p0)
       .member("dsigma1_Pa", dsigma1)
@@ -379,7 +379,7 @@ int main(int argc, char** argv) {
       .member("E_init_over_kn", E / prm.material.kn)
       .member("nu_init", nu)
       .member("nu_definition",
-              "2D (targets §1.11): slope of volumetric vs axial strain = 1 - nu, i.e. nu = -deps22/deps11 over the "
+              "2D (docs/model.md §1.11): slope of volumetric vs axial strain = 1 - nu, i.e. nu = -deps22/deps11 over the "
               "first step of dsigma1 from the isotropic state")
       .member("nu_second_step_tangent", nu2)
       .member("tangent_steps_q_over_p_le_0_1", static_cast<unsigned long long>(n_fit))
@@ -422,10 +422,12 @@ int main(int argc, char** argv) {
     using examples::comparison;
     examples::write_comparisons(
         j,
-        {comparison::between("initial Poisson ratio nu (2D: slope of eps_v vs eps_a = 1 - nu)", nu, 0.04, 0.10,
+        {comparison::between("biaxial.nu_init", "initial Poisson ratio nu (2D: slope of eps_v vs eps_a = 1 - nu)", nu, 0.04, 0.10,
                              "0.07"),
-         comparison::between("friction angle phi_f = asin(max stable q/p) (deg)", phi, 27, 43, "30-40"),
-         comparison::between("dilatancy angle psi_d = asin(-de/dgamma) near the peak (deg)", psi, 15, 35, "20-30")},
+         comparison::between("biaxial.friction_angle", "friction angle phi_f = asin(max stable q/p) (deg)", phi, 27,
+                             43, "30-40"),
+         comparison::between("biaxial.dilatancy_angle", "dilatancy angle psi_d = asin(-de/dgamma) near the peak (deg)",
+                             psi, 15, 35, "20-30")},
         opt.out);
   }
   j.key("checks").begin_object()

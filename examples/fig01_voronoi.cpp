@@ -1,16 +1,17 @@
 // SPDX-License-Identifier: MIT
 // Fig. 1 of the paper: the Voronoi construction of the polygons (one seed per cell of a square lattice, periodic
 // tessellation), and the cell statistics the paper quotes: 6 edges on average, 98.7 % with 4–8 edges, mean area
-// ℓ², a symmetric area distribution of width "0.36ℓ²", isotropic edges (targets §1.2, §2 "Fig. 1", §3).
+// ℓ², a symmetric area distribution of width "0.36ℓ²", isotropic edges (docs/model.md §1.2, §2, §3).
 //
 // Fidelity: quick = statistics over 40 tessellations of 20 × 20 cells (16 000 cells, as many as the 10 seeds of
-// 40 × 40 used for targets §1.2); paper = 40 tessellations of 40 × 40 (64 000 cells). Both take well under a
+// 40 × 40 used for docs/model.md §1.2); paper = 40 tessellations of 40 × 40 (64 000 cells). Both take well under a
 // second. Tessellation r uses the RNG seed --seed + r. The figure always shows the 20 × 20 tessellation of
-// --seed (the size of the mechanical samples, targets §4), which in quick mode is the first of the statistics.
+// --seed (the size of the mechanical samples, docs/model.md §4), which in quick mode is the first of the statistics.
 //
 // Writes into --out: voronoi_polys.csv (figure cells: polygon, vertex, x, y), voronoi_seeds.csv (polygon, x, y,
 // on_contour), voronoi_edges.csv (one row per cell edge, for plotting), voronoi_box.csv (the periodic
 // rectangle), voronoi_stats.csv (quantity, value, ensemble SD) and summary.json (ours beside the paper's).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -20,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "common/comparison.hpp"
 #include "common/example_cli.hpp"
 #include "polygrain/geometry/polygon.hpp"
 #include "polygrain/geometry/sample.hpp"
@@ -198,29 +200,10 @@ int main(int argc, char** argv) {
     }
   }
 
-  // summary.json: each number beside the paper's, with the tolerance of targets §3 and MATCH / MISS.
-  struct target {
-    char const* name;
-    char const* paper;  // as the paper states it
-    double expected;    // what we compare with (the paper's number, or its errata reading)
-    double tolerance;   // |ours − expected| ≤ tolerance (relative for area_mean)
-    bool relative;
-    char const* note;
-  };
-  std::vector<target> const targets = {
-      {"mean_edges", "6", 6, 0.005, false, "exact on a torus (Euler); targets §3"},
-      {"percent_4_to_8_edges", "98.7 %", 98.7, 0.7, false, "targets §3"},
-      {"area_mean_ell2", "l^2", 1, 1e-12, true, "exact: the cells tile the periodic rectangle"},
-      {"area_sd_ell2", "(not stated)", 0.245, 0.02, false, "targets §1.2 (uniform jitter over the whole cell)"},
-      {"area_gaussian_width_w_ell2", "Gaussian, 'variance 0.36 l^2'", 0.35, 0.03, false,
-       "errata §1.2: 0.36 l^2 read as the width w = sqrt(2) SD of exp(-(A - l^2)^2 / w^2)"},
-      {"cos2phi_edges", "isotropic", 0, 0.01, false, "per edge, not length-weighted"},
-      {"cos4phi_edges", "isotropic", 0, 0.015, false,
-       "per edge; the square lattice leaves a 4-fold imprint of +0.0083 (1000 seeds of 40 x 40), hence 0.015"},
-      {"interior_coordination_N0", "6.0", 6.0, 0.1, false,
-       "neighbours per polygon off the contour of the finite sample; targets §3: 5.9-6.1"},
-  };
-  bool all_match = true;
+  // summary.json: every statistic with its ensemble SD ("results"), and the paper's numbers beside ours
+  // ("comparisons", bands of docs/model.md §3). "Isotropic" is one statement of the paper: one row, the larger of
+  // |<cos 2phi>| and |<cos 4phi>| of the edges, against the band 0.01 used for both harmonics. The square lattice
+  // leaves a real 4-fold imprint of +0.0083 in <cos 4phi> (1000 seeds of 40 x 40; docs/voronoi.md).
   std::ofstream js(opt.out / "summary.json");
   polygrain::io::json_writer j(js);
   j.begin_object();
@@ -240,37 +223,36 @@ int main(int argc, char** argv) {
       .member("generator", "mt19937_64(seed); per lattice cell, row by row: u, v = uniform01 (top 53 bits)")
       .end_object();
   j.key("results").begin_array();
-  for (auto const& t : targets) {
-    auto const [ours, sd] = value[t.name];
-    double const err = t.relative ? std::abs(ours - t.expected) / std::abs(t.expected) : std::abs(ours - t.expected);
-    bool const match = err <= t.tolerance;
-    all_match = all_match && match;
-    j.begin_object()
-        .member("quantity", t.name)
-        .member("paper", t.paper)
-        .member("expected", t.expected)
-        .member("tolerance", t.tolerance)
-        .member("tolerance_kind", t.relative ? "relative" : "absolute")
-        .member("ours", ours)
-        .member("ensemble_sd", sd)
-        .member("status", match ? "MATCH" : "MISS")
-        .member("note", t.note)
-        .end_object();
-  }
-  for (char const* info : {"area_skewness", "cos2phi_edges_length_weighted", "cos4phi_edges_length_weighted"}) {
-    auto const [ours, sd] = value[info];
-    j.begin_object()
-        .member("quantity", info)
-        .member("paper", std::string(info) == "area_skewness" ? "symmetric" : "isotropic")
-        .member("ours", ours)
-        .member("ensemble_sd", sd)
-        .member("status", "INFO")
-        .end_object();
+  for (char const* q : {"mean_edges", "percent_4_to_8_edges", "area_mean_ell2", "area_sd_ell2",
+                        "area_gaussian_width_w_ell2", "area_skewness", "cos2phi_edges", "cos4phi_edges",
+                        "cos2phi_edges_length_weighted", "cos4phi_edges_length_weighted", "interior_coordination_N0"}) {
+    auto const [ours, sd] = value[q];
+    j.begin_object().member("quantity", q).member("ours", ours).member("ensemble_sd", sd).end_object();
   }
   j.end_array();
-  j.member("all_match", all_match);
+  using examples::comparison;
+  using examples::row_class;
+  double const anisotropy = std::max(std::abs(value["cos2phi_edges"].first), std::abs(value["cos4phi_edges"].first));
+  std::vector<comparison> const comparisons = {
+      comparison::within("voronoi.mean_edges", "mean number of edges per cell", value["mean_edges"].first, 6, 0.005),
+      comparison::within("voronoi.percent_4_to_8", "cells with 4 to 8 edges (%)", value["percent_4_to_8_edges"].first,
+                         98.7, 0.7, "98.7 %"),
+      comparison::within("voronoi.area_mean", "mean cell area (l^2)", value["area_mean_ell2"].first, 1, 1e-12, "l^2"),
+      comparison::within("voronoi.area_spread", "area spread w = sqrt(2) SD (l^2), of exp(-(A - l^2)^2 / w^2)",
+                         value["area_gaussian_width_w_ell2"].first, 0.36, 0.03, "'variance 0.36 l^2'")
+          .as(row_class::measured, "the paper's 0.36 l^2 read as the width w (docs/model.md erratum 22)"),
+      comparison::holds("voronoi.isotropic_edges", "edge orientations: max(|<cos 2phi>|, |<cos 4phi>|), per edge",
+                        anisotropy, anisotropy <= 0.01, "isotropic", "<= 0.01"),
+      comparison::between("voronoi.N0_neighbours", "neighbours per interior cell of the unloaded sample",
+                          value["interior_coordination_N0"].first, 5.9, 6.1, "6.0")
+          .as(row_class::alternative, "beside fabric.N0 (fig04): Voronoi neighbours before loading, not contacts at "
+                                      "q = 0"),
+  };
+  examples::write_comparisons(j, comparisons, opt.out);
   j.end_object();
   js << '\n';
+  bool all_match = true;
+  for (auto const& c : comparisons) all_match = all_match && c.match();
 
   double const seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::fprintf(stderr,

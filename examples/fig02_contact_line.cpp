@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
       r.length = o->contact_length();
       r.centroid = o->centroid;
       r.force = kn * o->area / r.length;
-      // Orientation rule of targets §1.3: n̂ ⟂ C from the plate (i) towards the tip (j), t̂ = ẑ × n̂.
+      // Orientation rule of docs/model.md §1.3: n̂ ⟂ C from the plate (i) towards the tip (j), t̂ = ẑ × n̂.
       v2 n = v2(r.line.y(), -r.line.x()) / r.length;
       if (n.dot(v2(o->centroid - plate.centroid())) < 0) n = -n;
       r.tangent = polygrain::perp(n);
@@ -144,7 +144,7 @@ int main(int argc, char** argv) {
     }
   }
 
-  // Acceptance (targets §2, Fig. 2): the jump at a transition is no larger than the per-step change away
+  // Acceptance (docs/model.md §2, Fig. 2): the jump at a transition is no larger than the per-step change away
   // from it, and t̂ never flips.
   bool const continuous_c = jump_c_transition <= jump_c_away * (1 + 1e-9);
   bool const continuous_f = jump_f_transition <= jump_f_away * (1 + 1e-9);

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Fig. 3 of the paper: load–unload probes from the state σ1 = 200 kPa, σ3 = 120 kPa (p = 160, q = 40 kPa) in N
 // directions: the stress paths, the strain paths, the total envelope dε(θ) and the plastic envelope dε^p(θ), with
-// the yield direction φ, the flow direction ψ and the plastic modulus h (targets §2 Fig. 3, §1.10, §1.12).
+// the yield direction φ, the flow direction ψ and the plastic modulus h (docs/model.md §2 Fig. 3, §1.10, §1.12).
 // Bardet probes give dε and dε^p; Calvetti (μ = ∞) probes give dε^ns, the check of reversal plasticity.
 // Writes envelopes_p160_q40.csv, paths_p160_q40.csv, summary.json; examples/figures/fig03_envelopes.gp draws it.
 #include <algorithm>
@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
     }
   }
 
-  // 4. The summary, with the paper's numbers (targets §3: φ 87.2° ± 8°, ψ 76.7° ± 10°; errata 23: the paper's
+  // 4. The summary, with the paper's numbers (docs/model.md §3: φ 87.2° ± 8°, ψ 76.7° ± 10°; errata 23: the paper's
   // own fit at q/p = 0.25 gives φ = 93.7°, ψ = 68.1°).
   bool const finite = std::isfinite(plastic.fit.phi) && std::isfinite(plastic.fit.psi) && std::isfinite(plastic.fit.h) &&
                       std::isfinite(elastic.E);
@@ -113,7 +113,7 @@ int main(int argc, char** argv) {
       .member("preparation_relaxed", report.all_relaxed)
       .member("contour_topology_changes", static_cast<unsigned long long>(report.topology_changes))
       .member("all_probes_converged", all_converged)
-      .member("phi_method", "truncated-cosine least-squares fit (targets 1.12); raw and interpolated argmax beside")
+      .member("phi_method", "truncated-cosine least-squares fit (docs/model.md §1.12); raw and interpolated argmax beside")
       .member("phi_deg", plastic.fit.phi)
       .member("phi_se_deg", plastic.fit.phi_error)
       .member("psi_deg", plastic.fit.psi)
@@ -133,15 +133,25 @@ int main(int argc, char** argv) {
       .member("alpha", elastic.alpha)
       .member("reversal_plasticity_max_rel", worst_reversal)
       ;
+  // The paper's numbers of Fig. 3 belong to an equilibrium: if the reference did not relax, there is no number.
   using examples::comparison;
+  using examples::row_class;
+  auto const needs_equilibrium = [&](comparison c) {
+    return report.relaxation.converged ? c : std::move(c).unreached("the (200, 120) kPa reference did not relax");
+  };
   examples::write_comparisons(
       j,
-      {comparison::within("yield direction phi (deg), truncated-cosine fit", plastic.fit.phi, 87.2, 8),
-       comparison::within("flow direction psi (deg), truncated-cosine fit", plastic.fit.psi, 76.7, 10),
-       comparison::holds("non-associated flow: phi - psi (deg)", plastic.fit.phi - plastic.fit.psi,
-                         plastic.fit.phi - plastic.fit.psi > 5, "phi != psi", "> 5"),
-       comparison::holds("reversal plasticity: max |de_e(Bardet) - de_ns(Calvetti)| / |de_ns|", worst_reversal,
-                         worst_reversal < 0.01, "< 1 %", "< 0.01")},
+      {needs_equilibrium(comparison::within("fig03.phi", "yield direction phi (deg), truncated-cosine fit, full circle",
+                                            plastic.fit.phi, 87.2, 8)),
+       needs_equilibrium(comparison::within("fig03.psi", "flow direction psi (deg), truncated-cosine fit, full circle",
+                                            plastic.fit.psi, 76.7, 10)),
+       needs_equilibrium(comparison::holds("fig03.reversal_plasticity",
+                                           "reversal plasticity: max |de_e(Bardet) - de_ns(Calvetti)| / |de_ns|",
+                                           worst_reversal, worst_reversal < 0.01, "< 1 %", "< 0.01")),
+       needs_equilibrium(comparison::holds("fig03.non_associated", "non-associated flow: phi - psi (deg)",
+                                           plastic.fit.phi - plastic.fit.psi, plastic.fit.phi - plastic.fit.psi > 5,
+                                           "phi != psi", "> 5")
+                             .as(row_class::derived, "fig03.phi - fig03.psi"))},
       opt.out);
   j.end_object();
   js << '\n';

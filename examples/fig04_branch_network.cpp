@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 // Fig. 4 of the paper: the branch-vector network (one segment centroid → contact point per contact end, flagged
 // interior / boundary / sliding) and the 36-bin orientation rose Ω(ϕ) with its fit a0, a1, a2, at q/p = 0 and at the
-// largest q/p of the shared state grid at p = preset.pressure that relaxed (0.7 at quick/paper fidelity): the
-// loss of contacts ⟂ to the load makes the rose elongated along x̂1, i.e. a1 > 0 (targets §2 Fig. 4, §1.13).
+// paper's q/p = 0.7 at p = preset.pressure, or, when that state did not relax, the largest relaxed q/p drawn in its
+// place and labelled so: the loss of contacts ⟂ to the load makes the rose elongated along x̂1, i.e. a1 > 0
+// (docs/model.md §2, §1.13).
 // Writes network_qp<q/p>.csv, rose_qp<q/p>.csv and summary.json; examples/figures/fig04_branch_network.gp draws it.
 #include <cmath>
 #include <cstdio>
@@ -119,36 +120,42 @@ int main(int argc, char** argv) {
   auto const preset = examples::make_lab_preset(opt);
   auto const grid = examples::load_or_run_grid(preset, examples::grid_points(preset), opt);
 
-  // The states at the main pressure: q = 0, and the largest q/p that relaxed (every state at p counts, probed or
-  // not: the network needs only contacts and centroids).
+  // The states at the main pressure: q = 0, and the paper's second state q/p = 0.7 (σ1 = 272, σ3 = 48 kPa). If that
+  // one did not relax (or the preset's grid does not reach it), it is not drawn as if it were an equilibrium: the
+  // largest relaxed q/p is drawn in its place, labelled as such, and the paper's comparison at 0.7 is NOT REACHED.
+  double const paper_high = 0.7;
   examples::grid_state const* zero = nullptr;
-  examples::grid_state const* high = nullptr;
-  examples::grid_state const* largest = nullptr;
-  double largest_in_grid = -1;
+  examples::grid_state const* target = nullptr;
+  examples::grid_state const* high = nullptr;  // what is drawn on the right
   for (auto const& s : grid) {
     if (std::abs(s.point.p - preset.pressure) > 1e-9 * preset.pressure) continue;
     if (s.point.q_over_p == 0 && zero == nullptr) zero = &s;
-    if (s.point.q_over_p > largest_in_grid) {
-      largest_in_grid = s.point.q_over_p;
-      largest = &s;
-    }
+    if (std::abs(s.point.q_over_p - paper_high) < 1e-9) target = &s;
     if (s.relaxed && s.point.q_over_p > 0 && (high == nullptr || s.point.q_over_p > high->point.q_over_p)) high = &s;
   }
   if (zero == nullptr) {
     std::fprintf(stderr, "fig04: the grid has no q/p = 0 state at p = %g Pa\n", preset.pressure);
     return 1;
   }
-  std::string note;
-  if (high == nullptr) {  // nothing above q = 0 relaxed: draw the largest anyway, flagged
-    high = largest;
-    note = "no state with q/p > 0 relaxed; the largest q/p of the grid is drawn although it did not relax";
-  } else if (high->point.q_over_p < largest_in_grid) {
-    note = "the largest q/p of the grid (" + examples::comparison::number(largest_in_grid) +
-           ") did not relax; the largest relaxed one is drawn";
+  if (!zero->relaxed) {
+    std::fprintf(stderr, "fig04: the q/p = 0 state at p = %g Pa did not relax: no figure\n", preset.pressure);
+    return 1;
   }
-  if (!zero->relaxed) note += (note.empty() ? "" : "; ") + std::string("the q/p = 0 state did not relax");
+  bool const reached = target != nullptr && target->relaxed;
+  std::string why_not;  // empty when the paper's state is drawn
+  if (!reached)
+    why_not = target == nullptr ? "q/p = 0.7 is not in this preset's grid" : "q/p = 0.7 did not relax (not reached)";
+  if (reached) high = target;
+  if (high == nullptr) {
+    std::fprintf(stderr, "fig04: no state with q/p > 0 relaxed at p = %g Pa: nothing to draw on the right\n",
+                 preset.pressure);
+    return 1;
+  }
+  std::string const note =
+      reached ? "" : why_not + "; the largest relaxed q/p (" + examples::comparison::number(high->point.q_over_p) +
+                         ") is drawn in its place";
 
-  // N0 := N of the q = 0 state at the same p (interior polygons; targets §1.13).
+  // N0 := N of the q = 0 state at the same p (interior polygons; docs/model.md §1.13).
   double const N0 = fabric::from_records(zero->contacts, zero->on_contour, 1.0).coordination();
   auto const f0 = fabric::from_records(zero->contacts, zero->on_contour, N0, rose_bins / 2);
   auto const fh = fabric::from_records(high->contacts, high->on_contour, N0, rose_bins / 2);
@@ -161,22 +168,33 @@ int main(int argc, char** argv) {
   write_rose((opt.out / ("rose_" + lh + ".csv")).string(), *high, fh);
   {  // which files the figure script draws
     polygrain::io::csv_writer idx((opt.out / "fig04_states.csv").string(),
-                                  {"role", "label", "q_over_p", "relaxed", "a0", "a1", "a2", "N", "N0"});
-    idx.row("zero", l0, zero->point.q_over_p, int(zero->relaxed), f0.a0, f0.a1, f0.a2, f0.coordination(), N0);
-    idx.row("high", lh, high->point.q_over_p, int(high->relaxed), fh.a0, fh.a1, fh.a2, fh.coordination(), N0);
+                                  {"role", "label", "q_over_p", "relaxed", "a0", "a1", "a2", "N", "N0",
+                                   "in_place_of_q_over_p"});
+    double const nan = std::numeric_limits<double>::quiet_NaN();
+    idx.row("zero", l0, zero->point.q_over_p, int(zero->relaxed), f0.a0, f0.a1, f0.a2, f0.coordination(), N0, nan);
+    idx.row("high", lh, high->point.q_over_p, int(high->relaxed), fh.a0, fh.a1, fh.a2, fh.coordination(), N0,
+            reached ? nan : paper_high);
   }
 
-  // Comparisons: N0 ≈ 6 (§3: 5.9–6.1); a1 ≈ 0 at q = 0 (within 2 standard errors); a1 > 0 at the high state.
+  // Comparisons: N0 ≈ 6 (model.md §3: 5.9–6.1); a1 ≈ 0 at q = 0 (our rule: within 2 standard errors); a1 > 0 at
+  // q/p = 0.7, or NOT REACHED with the replacement state listed beside.
   bool const a1_zero = std::abs(f0.a1) <= 2 * f0.se_a1;
-  bool const a1_high = fh.a1 > 0;
-  std::string const hq = examples::comparison::number(high->point.q_over_p) + (high->relaxed ? "" : ", NOT relaxed");
   using examples::comparison;
-  std::vector<comparison> const comparisons = {
-      comparison::between("initial coordination N0 (interior polygons, q/p = 0)", N0, 5.9, 6.1, "6.0"),
-      comparison::holds("a1 at q/p = 0 (isotropic rose)", f0.a1, a1_zero, "a1 = 0", "|a1| <= 2 SE"),
-      comparison::holds("a1 at q/p = " + hq + " (rose elongated along x1: contacts perpendicular to the load lost)",
-                        fh.a1, a1_high, "a1 > 0", "> 0"),
+  using examples::row_class;
+  std::string const high_text = "a1 at q/p = 0.7 (rose elongated along x1: contacts perpendicular to the load lost)";
+  comparison at_high = comparison::holds("fabric.a1_qp070", high_text, fh.a1, fh.a1 > 0, "a1 > 0", "> 0");
+  std::vector<comparison> comparisons = {
+      comparison::between("fabric.N0", "initial coordination N0 (interior polygons, q/p = 0)", N0, 5.9, 6.1, "6.0"),
+      comparison::holds("fabric.a1_qp0", "a1 at q/p = 0 (isotropic rose)", f0.a1, a1_zero, "a1 = 0", "|a1| <= 2 SE")
+          .as(row_class::project_rule, "2 SE is our criterion for a1 = 0"),
+      reached ? at_high : std::move(at_high).unreached(why_not),
   };
+  if (!reached)
+    comparisons.push_back(comparison::holds("fabric.a1_replacement",
+                                            "a1 at q/p = " + comparison::number(high->point.q_over_p) +
+                                                ", drawn in place of 0.7",
+                                            fh.a1, fh.a1 > 0, "a1 > 0 (at 0.7)", "> 0")
+                              .as(row_class::diagnostic, "not the paper's state: " + why_not));
 
   bool const finite = finite_fabric(f0) && finite_fabric(fh) && std::isfinite(f0.se_a1) && N0 > 0;
   std::ofstream js(opt.out / "summary.json");
@@ -184,19 +202,16 @@ int main(int argc, char** argv) {
   j.begin_object().member("example", "fig04_branch_network: branch-vector network and orientation rose");
   preset.write(j);
   j.member("N0", N0)
-      .member("N0_definition", "coordination of the interior polygons at q/p = 0, same p (targets 1.13)")
+      .member("N0_definition", "coordination of the interior polygons at q/p = 0, same p (docs/model.md §1.13)")
       .member("rose_bins", static_cast<unsigned long long>(rose_bins))
       .member("rose_range", "full turn, 10 deg bins, per counted polygon and radian (fabric::histogram)")
       .member("high_state_q_over_p", high->point.q_over_p)
-      .member("largest_q_over_p_in_grid", largest_in_grid)
+      .member("paper_high_state_q_over_p", paper_high)
+      .member("paper_high_state_reached", reached)
       .member("note", note);
   j.key("states").begin_array();
   write_state(j, *zero, f0, seg0, "q = 0");
-  write_state(j, *high, fh, segh, "largest relaxed q/p");
-  if (largest != nullptr && largest != high) {  // for information: not drawn, not compared
-    auto const fl = fabric::from_records(largest->contacts, largest->on_contour, N0, rose_bins / 2);
-    write_state(j, *largest, fl, 2 * largest->contacts.size(), "largest q/p of the grid (not relaxed; not drawn)");
-  }
+  write_state(j, *high, fh, segh, reached ? "the paper's q/p = 0.7" : "largest relaxed q/p, in place of 0.7");
   j.end_array();
   examples::write_comparisons(j, comparisons, opt.out);
   j.end_object();

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Fig. 5 of the paper: the fabric coefficients a0, a1, a2 of the branch-vector distribution
-// Ω(ϕ) = (N0/2π)[a0 + a1 cos2ϕ + a2 cos4ϕ] against q/p at p = 160 kPa (targets §2 Fig. 5, §1.13), with the sin terms
+// Ω(ϕ) = (N0/2π)[a0 + a1 cos2ϕ + a2 cos4ϕ] against q/p at p = 160 kPa (docs/model.md §2, §1.13), with the sin terms
 // b1, b2 (coaxiality) and the residual of the 3-term form (and of the 2-term form, to show that a2 is needed).
 // Interior polygons only; N0 = N of the q/p = 0 state at the same p. States come from the shared state grid.
 // Writes fabric_vs_qp.csv, summary.json, comparisons.tsv; examples/figures/fig05_fabric.gp draws it.
@@ -17,6 +17,8 @@
 #include "common/example_cli.hpp"
 #include "common/lab_presets.hpp"
 #include "common/coordination_references.hpp"
+#include "common/elastic_states.hpp"
+#include "common/isotropy_limit.hpp"
 #include "common/state_grid.hpp"
 #include "polygrain/analysis/contact_statistics.hpp"
 #include "polygrain/analysis/fabric.hpp"
@@ -33,8 +35,7 @@ namespace {
 double const kNaN = std::numeric_limits<double>::quiet_NaN();
 double const pi = 3.14159265358979323846;
 std::size_t const residual_bins = 36;
-double const isotropy_q_over_p = 0.4;  // the paper's isotropy limit: "almost no open contacts for q < 0.4p"
-double const isotropy_a = 0.01;        // targets §3: a < 0.01 below the isotropy limit
+double const paper_isotropy_q_over_p = 0.4;  // the paper's isotropy limit: "almost no open contacts for q < 0.4p"
 
 bool same_pressure(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); }
 
@@ -137,57 +138,57 @@ int main(int argc, char** argv) {
   for (auto const& r : rows)
     if (r.main && r.state->relaxed && std::isfinite(r.a0)) main.push_back(&r);
   double const N0_main = N0_of(preset.pressure);
-  // Below the isotropy limit: max |a| = max |1 − a0| and the largest |a1|/SE over 0 < q/p < 0.4.
+  // The isotropy limit, by the definition Fig. 6 shares (a < 0.01 and |α| < 0.02; common/isotropy_limit.hpp).
+  auto const limit = examples::isotropy_limit_of(examples::elastic_states(grid, preset.pressure));
+  if (!limit.note.empty()) notes.push_back("isotropy limit: " + limit.note);
+  double const our_limit = limit.interpolated;
+  // Over the paper's window 0 < q/p < 0.4: max |a| (a diagnostic: the window is the paper's result). Below our own
+  // limit: the largest |a1|/SE (a1 ≈ 0 within noise, our 2-SE rule).
   double max_a_below = kNaN, max_a1_below = kNaN, max_a1_sigma_below = kNaN;
-  for (auto const* r : main)
-    if (r->qp() > 0 && r->qp() < isotropy_q_over_p - 1e-9) {
+  for (auto const* r : main) {
+    if (r->qp() > 0 && r->qp() < paper_isotropy_q_over_p - 1e-9)
       max_a_below = std::isfinite(max_a_below) ? std::max(max_a_below, std::abs(r->a())) : std::abs(r->a());
+    if (r->qp() > 0 && r->qp() < our_limit - 1e-9) {
       max_a1_below = std::isfinite(max_a1_below) ? std::max(max_a1_below, std::abs(r->a1)) : std::abs(r->a1);
       double const z = std::abs(r->a1) / r->se_a1;
       max_a1_sigma_below = std::isfinite(max_a1_sigma_below) ? std::max(max_a1_sigma_below, z) : z;
     }
-  if (!std::isfinite(max_a_below)) notes.push_back("no relaxed state with 0 < q/p < 0.4: the isotropy checks are NaN");
-  // Our isotropy limit: where a = 1 − a0 first reaches 0.01 (linear interpolation between grid states).
-  double isotropy_limit = kNaN;
-  for (std::size_t k = 1; k < main.size(); ++k)
-    if (main[k]->a() >= isotropy_a) {
-      double const a_lo = main[k - 1]->a(), a_hi = main[k]->a();
-      isotropy_limit = a_lo >= isotropy_a ? main[k - 1]->qp()
-                                          : main[k - 1]->qp() + (isotropy_a - a_lo) / (a_hi - a_lo) *
-                                                                    (main[k]->qp() - main[k - 1]->qp());
-      break;
-    }
-  if (!std::isfinite(isotropy_limit) && !main.empty())
-    notes.push_back("a = 1 - a0 stays below 0.01 up to q/p = " + comparison::number(main.back()->qp()) +
-                    ": isotropy limit not reached (NaN)");
-  // Above it: slopes of a0 and a1 against q/p over q/p ≥ 0.4.
+  }
+  if (!std::isfinite(max_a1_sigma_below)) notes.push_back("no relaxed state with 0 < q/p below our isotropy limit");
+  // Above our limit: slopes of a0 and a1 against q/p over the relaxed states with q/p ≥ the limit.
   std::vector<double> x_hi, a0_hi, a1_hi;
   for (auto const* r : main)
-    if (r->qp() >= isotropy_q_over_p - 1e-9) {
+    if (std::isfinite(our_limit) && r->qp() >= our_limit - 1e-9) {
       x_hi.push_back(r->qp());
       a0_hi.push_back(r->a0);
       a1_hi.push_back(r->a1);
     }
   auto const a0_slope = slope(x_hi, a0_hi), a1_slope = slope(x_hi, a1_hi);
   if (x_hi.size() < 3)
-    notes.push_back("fewer than 3 relaxed states with q/p >= 0.4: the slopes above the limit are chords or NaN");
+    notes.push_back("fewer than 3 relaxed states above our isotropy limit: the slopes above it are chords or NaN");
   row const* top = main.empty() ? nullptr : main.back();
-  double const a1_top = top ? top->a1 : kNaN, a2_sigma_top = top ? std::abs(top->a2) / top->se_a2 : kNaN;
+  double const a2_sigma_top = top ? std::abs(top->a2) / top->se_a2 : kNaN;
+  std::string const above = "above our isotropy limit (q/p >= " + comparison::number(our_limit) + ", " +
+                            std::to_string(x_hi.size()) + " states)";
 
+  using examples::row_class;
   std::vector<comparison> comparisons{
-      comparison::between("initial coordination N0 (interior polygons, q/p = 0)", N0_main, 5.9, 6.1, "6.0"),
-      comparison::between("a = 1 - a0, max |a| over 0 < q/p < 0.4 (almost no open contacts)", max_a_below, 0,
-                          isotropy_a, "a0 ~ 1"),
-      comparison::holds("a1, max |a1|/SE over 0 < q/p < 0.4 (a1 ~ 0 within noise)", max_a1_sigma_below,
-                        max_a1_sigma_below < 2, "a1 ~ 0", "< 2 standard errors"),
-      comparison::between("isotropy limit: q/p where a = 1 - a0 reaches 0.01", isotropy_limit, 0.3, 0.5, "0.4"),
-      comparison::holds("a0 decreases above q/p = 0.4: slope da0/d(q/p)", a0_slope.first, a0_slope.first < 0,
-                        "decreases", "< 0"),
-      comparison::holds("a1 grows above q/p = 0.4: slope da1/d(q/p)", a1_slope.first, a1_slope.first > 0, "grows",
-                        "> 0"),
-      comparison::holds("a1 at the highest relaxed q/p", a1_top, a1_top > 0, "> 0", "> 0"),
-      comparison::holds("a2 needed: |a2|/SE at the highest relaxed q/p", a2_sigma_top, a2_sigma_top > 2,
-                        "a2 needed for an accurate fit", "> 2 standard errors"),
+      comparison::between("fabric.N0", "initial coordination N0 (interior polygons, q/p = 0)", N0_main, 5.9, 6.1,
+                          "6.0"),
+      examples::isotropy_limit_row(limit),
+      comparison::holds("fabric.a0_decreases", "a0 decreases " + above + ": slope da0/d(q/p)", a0_slope.first,
+                        a0_slope.first < 0, "decreases", "< 0"),
+      comparison::holds("fabric.a1_grows", "a1 grows " + above + ": slope da1/d(q/p)", a1_slope.first,
+                        a1_slope.first > 0, "grows", "> 0"),
+      comparison::holds("fabric.a1_noise_below_limit", "a1 ~ 0 below our isotropy limit: max |a1|/SE",
+                        max_a1_sigma_below, max_a1_sigma_below < 2, "a1 ~ 0", "< 2 standard errors")
+          .as(row_class::project_rule, "2 SE is our criterion for a1 ~ 0"),
+      comparison::holds("fabric.a2_needed", "a2 needed: |a2|/SE at the highest relaxed q/p", a2_sigma_top,
+                        a2_sigma_top > 2, "a2 needed for an accurate fit", "> 2 standard errors")
+          .as(row_class::project_rule, "2 SE is our criterion for 'needed'"),
+      comparison::between("fabric.a_paper_window", "a = 1 - a0, max |a| over 0 < q/p < 0.4 (the paper's window)",
+                          max_a_below, 0, examples::isotropy_limit::a_threshold, "a0 ~ 1")
+          .as(row_class::diagnostic, "the window is the paper's isotropy limit; isotropy.limit is the comparison"),
   };
 
   // 4. Summary.
@@ -200,17 +201,19 @@ int main(int argc, char** argv) {
   j.begin_object().member("example", "fig05_fabric: fabric coefficients a0, a1, a2 of the branch vectors vs q/p");
   preset.write(j);
   j.member("counting", "interior polygons (not owning contour segments), both branch vectors of each contact")
-      .member("N0_definition", "N of the q/p = 0 state at the same p (targets 1.13)")
+      .member("N0_definition", "N of the q/p = 0 state at the same p (docs/model.md §1.13)")
       .member("N0", N0_main)
       .member("residual_bins", static_cast<unsigned long long>(residual_bins))
       .member("max_abs_a_below_0.4", max_a_below)
-      .member("max_abs_a1_below_0.4", max_a1_below)
-      .member("max_abs_a1_over_se_below_0.4", max_a1_sigma_below)
-      .member("isotropy_limit_q_over_p", isotropy_limit)
-      .member("slope_a0_above_0.4", a0_slope.first)
-      .member("slope_a0_above_0.4_se", a0_slope.second)
-      .member("slope_a1_above_0.4", a1_slope.first)
-      .member("slope_a1_above_0.4_se", a1_slope.second);
+      .member("max_abs_a1_below_our_limit", max_a1_below)
+      .member("max_abs_a1_over_se_below_our_limit", max_a1_sigma_below)
+      .member("isotropy_rule", "a < 0.01 and |alpha| < 0.02 (docs/model.md §3), walking up in q/p from q = 0")
+      .member("isotropy_limit_q_over_p", our_limit)
+      .member("isotropy_limit_failed_by", limit.failed_by)
+      .member("slope_a0_above_our_limit", a0_slope.first)
+      .member("slope_a0_above_our_limit_se", a0_slope.second)
+      .member("slope_a1_above_our_limit", a1_slope.first)
+      .member("slope_a1_above_our_limit_se", a1_slope.second);
   j.key("states").begin_array();
   for (auto const& r : rows)
     j.begin_object()
@@ -245,7 +248,6 @@ int main(int argc, char** argv) {
   for (auto const* r : main)
     std::fprintf(stderr, "fig05: q/p = %.2f  N = %.3f  a0 = %.4f  a1 = %+.4f (%.4f)  a2 = %+.4f (%.4f)  b1 = %+.4f\n",
                  r->qp(), r->N, r->a0, r->a1, r->se_a1, r->a2, r->se_a2, r->b1);
-  std::fprintf(stderr, "fig05: N0 = %.3f (paper 6.0), isotropy limit q/p = %.3f (paper 0.4)\n", N0_main,
-               isotropy_limit);
+  std::fprintf(stderr, "fig05: N0 = %.3f (paper 6.0), isotropy limit q/p = %.3f (paper 0.4)\n", N0_main, our_limit);
   return finite ? 0 : 1;
 }

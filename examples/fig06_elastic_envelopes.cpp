@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Fig. 6 of the paper: the elastic envelopes dε^e(θ) of every q/p of the grid at p = preset.pressure, with the
-// ellipse of Eq. hooke2 drawn from E, ν, α (Fourier sums of targets §1.11; least squares with errors beside), and
-// the isotropy limit: the envelopes collapse (|α| < 0.02) below q/p ≈ 0.4 (targets §2 Fig. 6, §3).
+// ellipse of Eq. hooke2 drawn from E, ν, α (Fourier sums of docs/model.md §1.11; least squares with errors beside),
+// and the isotropy limit: the envelopes collapse below q/p ≈ 0.4 (docs/model.md §2, §3; common/isotropy_limit.hpp).
 // Writes elastic_env_p160.csv, elastic_ellipse_p160.csv, elastic_constants_p160.csv, summary.json;
 // examples/figures/fig06_elastic_envelopes.gp draws it.
 #include <algorithm>
@@ -14,6 +14,7 @@
 #include "common/comparison.hpp"
 #include "common/elastic_states.hpp"
 #include "common/example_cli.hpp"
+#include "common/isotropy_limit.hpp"
 #include "common/lab_presets.hpp"
 #include "common/state_grid.hpp"
 #include "polygrain/analysis/elastic_response.hpp"
@@ -26,51 +27,7 @@ using examples::nan_value;
 
 namespace {
 
-constexpr double alpha_limit = 0.02;  // targets §3: |α| < 0.02 below the isotropy limit
-constexpr double a_limit = 0.01;      // and a < 0.01
 constexpr double pi = 3.14159265358979323846;
-
-/// Where the envelopes stop collapsing: walking up in q/p from 0 over the usable states, the last q/p with
-/// |α| < 0.02 before the first with |α| ≥ 0.02, and where α, interpolated linearly between the two, reaches ±0.02.
-struct isotropy_limit {
-  double last_collapsed = nan_value;  ///< largest grid q/p of the unbroken run of |α| < 0.02 from q = 0
-  double first_departed = nan_value;  ///< the next usable q/p (NaN when every state collapses)
-  double interpolated = nan_value;    ///< q/p where |α| crosses 0.02 (last_collapsed when none departs)
-  bool reached = false;               ///< some state departs
-  std::string note;
-};
-
-isotropy_limit find_isotropy_limit(std::vector<examples::elastic_state const*> const& usable) {
-  isotropy_limit L;
-  if (usable.empty()) {
-    L.note = "no usable state";
-    return L;
-  }
-  if (std::abs(usable.front()->point.q_over_p) > 1e-12) L.note = "no usable q = 0 state; the walk starts higher";
-  for (std::size_t k = 0; k < usable.size(); ++k) {
-    double const a = std::abs(usable[k]->alpha());
-    if (a < alpha_limit) {
-      L.last_collapsed = usable[k]->point.q_over_p;
-      continue;
-    }
-    L.reached = true;
-    L.first_departed = usable[k]->point.q_over_p;
-    if (k == 0) {
-      L.interpolated = usable[k]->point.q_over_p;
-      L.note += std::string(L.note.empty() ? "" : "; ") + "the lowest state already has |alpha| >= 0.02";
-    } else {
-      // α linear between the two states; the first q/p where it reaches ±0.02 (the sign of the departed one).
-      double const al0 = usable[k - 1]->alpha(), al1 = usable[k]->alpha();
-      double const q0 = usable[k - 1]->point.q_over_p, q1 = usable[k]->point.q_over_p;
-      double const target = al1 > 0 ? alpha_limit : -alpha_limit;
-      L.interpolated = q0 + (target - al0) / (al1 - al0) * (q1 - q0);
-    }
-    return L;
-  }
-  L.interpolated = L.last_collapsed;
-  L.note += std::string(L.note.empty() ? "" : "; ") + "every state has |alpha| < 0.02: the limit is above the grid";
-  return L;
-}
 
 }  // namespace
 
@@ -138,30 +95,25 @@ int main(int argc, char** argv) {
     }
   }
 
-  // 2. The isotropy limit (relaxed states with elastic constants only; the others are flagged and skipped).
-  std::vector<examples::elastic_state const*> usable;
+  // 2. The isotropy limit (relaxed states with elastic constants only; the others are flagged and skipped), by the
+  // definition Fig. 5 shares: a < 0.01 and |α| < 0.02 (common/isotropy_limit.hpp).
   std::vector<std::string> notes;
-  for (auto const& s : states) {
-    if (s.relaxed && s.has_elastic)
-      usable.push_back(&s);
-    else
-      notes.push_back("skipped " + s.point.name() + " in the isotropy limit: " + s.note);
-  }
-  auto const limit = find_isotropy_limit(usable);
+  for (auto const& s : states)
+    if (!(s.relaxed && s.has_elastic)) notes.push_back("skipped " + s.point.name() + " in the isotropy limit: " + s.note);
+  auto const limit = examples::isotropy_limit_of(states);
   if (!limit.note.empty()) notes.push_back(limit.note);
-  double max_alpha_04 = nan_value, max_a_collapsed = nan_value;  // max |α| for q/p ≤ 0.4; max a below the limit
+  // Over the paper's window q/p ≤ 0.4 (its isotropy limit, so a diagnostic, not a comparison): max |α| and the
+  // relative spread of E.
+  double max_alpha_04 = nan_value;
   double Emin = nan_value, Emax = nan_value, Esum = 0;
   int nE = 0;
-  for (auto const* s : usable) {
-    if (s->point.q_over_p <= 0.4 + 1e-9) {
-      max_alpha_04 = std::isfinite(max_alpha_04) ? std::max(max_alpha_04, std::abs(s->alpha())) : std::abs(s->alpha());
-      Emin = std::isfinite(Emin) ? std::min(Emin, s->E()) : s->E();
-      Emax = std::isfinite(Emax) ? std::max(Emax, s->E()) : s->E();
-      Esum += s->E();
-      ++nE;
-    }
-    if (std::isfinite(limit.last_collapsed) && s->point.q_over_p <= limit.last_collapsed + 1e-9 && std::isfinite(s->a))
-      max_a_collapsed = std::isfinite(max_a_collapsed) ? std::max(max_a_collapsed, s->a) : s->a;
+  for (auto const& s : states) {
+    if (!(s.relaxed && s.has_elastic) || s.point.q_over_p > 0.4 + 1e-9) continue;
+    max_alpha_04 = std::isfinite(max_alpha_04) ? std::max(max_alpha_04, std::abs(s.alpha())) : std::abs(s.alpha());
+    Emin = std::isfinite(Emin) ? std::min(Emin, s.E()) : s.E();
+    Emax = std::isfinite(Emax) ? std::max(Emax, s.E()) : s.E();
+    Esum += s.E();
+    ++nE;
   }
   double const E_spread_04 = nE > 0 ? (Emax - Emin) / (Esum / nE) : nan_value;
 
@@ -170,14 +122,14 @@ int main(int argc, char** argv) {
   polygrain::io::json_writer j(js);
   j.begin_object().member("example", "fig06_elastic_envelopes: elastic envelopes de^e(theta) for every q/p at p");
   preset.write(j);
-  j.member("elastic_method", "Fourier sums of R(theta) (targets 1.11); least-squares compliance fit with errors beside")
-      .member("isotropy_rule", "|alpha| < 0.02 (targets 3), walking up in q/p from q = 0")
-      .member("isotropy_limit_last_collapsed_qp", limit.last_collapsed)
+  j.member("elastic_method", "Fourier sums of R(theta) (docs/model.md §1.11); least-squares compliance fit with errors beside")
+      .member("isotropy_rule", "a < 0.01 and |alpha| < 0.02 (docs/model.md §3), walking up in q/p from q = 0")
+      .member("isotropy_limit_last_isotropic_qp", limit.last_isotropic)
       .member("isotropy_limit_first_departed_qp", limit.first_departed)
       .member("isotropy_limit_interpolated_qp", limit.interpolated)
+      .member("isotropy_limit_failed_by", limit.failed_by)
       .member("isotropy_limit_reached", limit.reached)
       .member("max_abs_alpha_qp_le_0.4", max_alpha_04)
-      .member("max_a_collapsed_states", max_a_collapsed)
       .member("E_relative_spread_qp_le_0.4", E_spread_04);
   j.key("notes").begin_array();
   for (auto const& n : notes) j.value(n);
@@ -185,17 +137,9 @@ int main(int argc, char** argv) {
   examples::write_N0_members(j, states);
   examples::write_states_members(j, states);
   using examples::comparison;
-  examples::write_comparisons(
-      j,
-      {comparison::between("isotropy limit q/p (|alpha| crosses 0.02, interpolated)", limit.interpolated, 0.3, 0.5,
-                           "0.4"),
-       comparison::holds("max |alpha| over q/p <= 0.4 (envelopes collapse)", max_alpha_04,
-                         std::isfinite(max_alpha_04) && max_alpha_04 < alpha_limit, "alpha = 0 for q/p <= 0.4",
-                         "< 0.02"),
-       comparison::holds("max a over the collapsed states", max_a_collapsed,
-                         std::isfinite(max_a_collapsed) && max_a_collapsed < a_limit, "a = 0 below the isotropy limit",
-                         "< 0.01")},
-      opt.out);
+  using examples::row_class;
+  examples::write_comparisons(j, {examples::isotropy_limit_row(limit), examples::alpha_below_04_row(max_alpha_04)},
+                              opt.out);
   j.end_object();
   js << '\n';
 
@@ -205,10 +149,10 @@ int main(int argc, char** argv) {
                  s.point.q_over_p, s.E() / 1e6, s.has_elastic ? s.least_squares.E / 1e6 : nan_value, s.E_se() / 1e6,
                  s.nu(), s.nu_se(), s.alpha(), s.alpha_se(), s.a, s.relaxed ? "" : " [NOT RELAXED]",
                  s.probes_unconverged ? " [probe caps]" : "");
-  std::fprintf(stderr, "fig06: isotropy limit q/p = %.3f (last collapsed %.2f, first departed %.2f; paper 0.4, "
+  std::fprintf(stderr, "fig06: isotropy limit q/p = %.3f (last isotropic %.2f, first departed %.2f by %s; paper 0.4, "
                "0.3-0.5); max |alpha| for q/p <= 0.4: %.4f\n",
-               limit.interpolated, limit.last_collapsed, limit.first_departed, max_alpha_04);
+               limit.interpolated, limit.last_isotropic, limit.first_departed, limit.failed_by.c_str(), max_alpha_04);
   for (auto const& n : notes) std::fprintf(stderr, "fig06: note: %s\n", n.c_str());
-  bool const finite = examples::relaxed_states_finite(states) && !usable.empty() && std::isfinite(limit.interpolated);
+  bool const finite = examples::relaxed_states_finite(states) && limit.states > 0 && std::isfinite(limit.interpolated);
   return finite ? 0 : 1;
 }

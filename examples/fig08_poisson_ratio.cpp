@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Fig. 8 of the paper: the Poisson ratio ν against the internal variable a = 1 − a0, over every probed state of
-// every pressure of the shared grid, with the quadratic Taylor fit ν = ν(0) + ν'(0)·a + ν''(0)·a² (targets §2
+// every pressure of the shared grid, with the quadratic Taylor fit ν = ν(0) + ν'(0)·a + ν''(0)·a² (docs/model.md §2
 // Figs. 7–9, §1.14). Writes stiffness_vs_a.csv, taylor_fits.json, summary.json; examples/figures/fig08_poisson_ratio.gp
 // draws it.
 #include <cmath>
@@ -19,10 +19,11 @@ int main(int argc, char** argv) {
   using examples::comparison;
   examples::write_stiffness_summary(
       opt, st, "fig08_poisson_ratio: Poisson ratio nu against a = 1 - a0, quadratic fit",
-      {comparison::holds("nu(a) quadratic fit: R^2", f.r_squared_nu, t.nu_ok && f.r_squared_nu >= 0.9, "quadratic",
-                         "R^2 >= 0.9"),
-       comparison::holds("nu increasing: min of dnu/da over the measured a", slope, t.nu_ok && slope > 0,
-                         "nu increases with a", "> 0")});
+      {comparison::holds("stiffness.nu_increases", "nu increasing: min of dnu/da over the measured a", slope,
+                         t.nu_ok && slope > 0, "nu increases with a", "> 0"),
+       comparison::holds("stiffness.nu_quadratic_r2", "nu(a) quadratic fit: R^2", f.r_squared_nu,
+                         t.nu_ok && f.r_squared_nu >= 0.9, "quadratic", "R^2 >= 0.9")
+           .as(examples::row_class::project_rule, "the paper fits a parabola and states no goodness; R^2 >= 0.9 is ours")});
   std::fprintf(stderr, "fig08: %zu states in the fit (%zu dropped); nu(0) = %.4f +- %.2g, nu'(0) = %.4g +- %.2g, "
                "nu''(0) = %.4g +- %.2g, R^2 = %.3f, min dnu/da = %.3g (paper: quadratic, increasing)\n",
                t.used, t.dropped, f.nu0, f.se_nu0, f.nu1, f.se_nu1, f.nu2, f.se_nu2, f.r_squared_nu, slope);

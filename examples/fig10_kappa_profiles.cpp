@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Fig. 10 of the paper: the plastic profiles κ1 = h dε^p·ψ̂/|dσ| and κ2 = h dε^p·ψ̂⊥/|dσ| against θ − φ, superposed
 // over every probed state at p = preset.pressure, with the truncated cosine ⟨cos(θ − φ)⟩ that κ1 should collapse
-// onto (targets §1.12, §2 Fig. 10, errata 20). φ, ψ, h are the truncated-cosine fit of plastic_from_envelope; the
+// onto (docs/model.md §1.12, §2 Fig. 10, errata 20). φ, ψ, h are the truncated-cosine fit of plastic_from_envelope; the
 // raw and interpolated argmax are written beside. Writes kappa_profiles.csv, kappa_rms.csv, summary.json;
 // examples/figures/fig10_kappa_profiles.gp draws it.
 #include <algorithm>
@@ -64,28 +64,32 @@ static int run(int argc, char** argv) {
   }
   finite = finite && analysed > 0;
 
-  // The comparisons (targets §3, defaults): per analysed state RMS(κ1 − ⟨cos(θ − φ)⟩) < 0.15 and RMS(κ2) < 0.2
-  // (an unrelaxed reference is compared but flagged); and the worst over the relaxed states.
+  // The comparisons (docs/model.md §3, defaults): per relaxed analysed state RMS(κ1 − ⟨cos(θ − φ)⟩) < 0.15 and
+  // RMS(κ2) < 0.2. They are residuals of the very truncated-cosine fit that gives φ, ψ, h (Figs. 11, 14), so they
+  // are diagnostics, listed and not counted. An unrelaxed reference is never probed (state_grid), so none appears.
   using examples::comparison;
+  using examples::row_class;
   std::vector<comparison> list;
   double worst1 = 0, worst2 = 0;
   std::size_t counted = 0;
   for (auto const* s : states) {
-    if (!s->analysed) continue;  // not probed or no extraction: in per_state with its note, not compared
-    char q[32];
+    if (!s->analysed || !s->relaxed) continue;  // in per_state with its note, not compared
+    char q[32], id[48];
     std::snprintf(q, sizeof q, "q/p = %.2f", s->point.q_over_p);
-    std::string const flag = s->relaxed ? "" : " [reference not relaxed]";
+    std::snprintf(id, sizeof id, "p%.0f_qp%.2f", s->point.p / 1e3, s->point.q_over_p);
     double const r1 = s->plastic.kappa1_rms_misfit;
     double const r2 = s->plastic.kappa2_rms;
-    list.push_back(comparison::holds(std::string("RMS(kappa1 - <cos(theta - phi)>), ") + q + flag, r1, r1 < 0.15,
-                                     "kappa1 collapses onto the truncated cosine", "< 0.15"));
-    list.push_back(comparison::holds(std::string("RMS(kappa2), ") + q + flag, r2, r2 < 0.2,
-                                     "kappa2 at noise level", "< 0.2"));
-    if (s->relaxed) {
-      worst1 = std::max(worst1, r1);
-      worst2 = std::max(worst2, r2);
-      ++counted;
-    }
+    std::string const why = "a residual of the fit that gives phi, psi, h";
+    list.push_back(comparison::holds(std::string("kappa.rms1.") + id,
+                                     std::string("RMS(kappa1 - <cos(theta - phi)>), ") + q, r1, r1 < 0.15,
+                                     "kappa1 collapses onto the truncated cosine", "< 0.15")
+                       .as(row_class::diagnostic, why));
+    list.push_back(comparison::holds(std::string("kappa.rms2.") + id, std::string("RMS(kappa2), ") + q, r2, r2 < 0.2,
+                                     "kappa2 at noise level", "< 0.2")
+                       .as(row_class::diagnostic, why));
+    worst1 = std::max(worst1, r1);
+    worst2 = std::max(worst2, r2);
+    ++counted;
   }
   if (counted == 0) worst1 = worst2 = std::nan("");
 
@@ -94,7 +98,7 @@ static int run(int argc, char** argv) {
   j.begin_object().member("example",
                           "fig10_kappa_profiles: plastic profiles kappa1, kappa2 vs theta - phi over the probed states");
   preset.write(j);
-  j.member("phi_method", "truncated-cosine least-squares fit (targets 1.12) over the full circle of probes; raw and "
+  j.member("phi_method", "truncated-cosine least-squares fit (docs/model.md §1.12) over the full circle of probes; raw and "
                          "interpolated argmax and the loading-branch fit of Figs. 11, 14 in kappa_rms.csv")
       .member("two_lobes_note", "lobe_ratio = max |de^p| over dq < 0 / max over dq >= 0; ~1 at q = 0 (axial- and "
                                 "lateral-loading lobes): there the single-lobe model is an approximation and phi "

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
 // Fig. 11 of the paper: the yield direction φ and the flow direction ψ against q/p at p = preset.pressure, with
-// the stress–dilatancy lines φ = φ0 + φ'0 q/p and ψ = ψ0 + ψ'0 q/p by least squares with standard errors (targets
-// §1.12, §1.14, §2 Fig. 11). φ, ψ, h are the truncated-cosine fit of plastic_from_envelope over the axial-loading
-// branch of the envelope (the probes with dq ≥ 0; at q = 0 the envelope also has a lateral-loading lobe, see
-// common/plastic_states.hpp); its raw and interpolated argmax and the fit over the full circle are written beside
-// (and fitted too, for comparison). States whose reference did not relax are flagged and dropped from the fits
-// (errata 24). Writes phi_psi_vs_qp.csv, stress_dilatancy_fit.json,
+// the stress–dilatancy lines φ = φ0 + φ'0 q/p and ψ = ψ0 + ψ'0 q/p by least squares with standard errors
+// (docs/model.md §1.12, §1.14, §2). φ, ψ, h are the truncated-cosine fit of plastic_from_envelope over the full
+// circle of probes, the paper's definition (Eq. yd: the maximum over all θ); the raw and interpolated argmax and
+// the alternative reading over the axial-loading branch only (dq ≥ 0; see common/plastic_states.hpp) are fitted
+// too and written beside. States whose reference did not relax are flagged and dropped from the fits
+// (model.md erratum 24). Writes phi_psi_vs_qp.csv, stress_dilatancy_fit.json,
 // summary.json; examples/figures/fig11_flow_rule.gp draws it.
 #include <algorithm>
 #include <cmath>
@@ -73,7 +73,7 @@ flow_fit fit_states(std::vector<examples::plastic_state const*> const& states, s
   r.scope = scope;
   std::vector<double> qp, phi, psi;
   for (auto const* s : states) {
-    if (!s->usable() || (method == "fit_full_circle" && !s->analysed)) continue;
+    if (!s->usable(method)) continue;
     auto const& e = examples::extraction_of(*s, method);
     qp.push_back(s->point.q_over_p);
     phi.push_back(e.phi);
@@ -112,7 +112,7 @@ static int run(int argc, char** argv) {
     every.push_back(&s);
     if (s.point.p == preset.pressure) main_states.push_back(&s);
   }
-  std::vector<std::string> const methods = {"fit", "interpolated", "raw", "fit_full_circle"};
+  auto const& methods = examples::extraction_methods();
 
   bool finite = false;
   {
@@ -121,24 +121,30 @@ static int run(int argc, char** argv) {
                                    "used_in_fit", "main_pressure"});
     for (auto const& method : methods)
       for (auto const* s : every) {
-        if (!s->loading_ok || (method == "fit_full_circle" && !s->analysed)) continue;
+        if (!(method == "fit_loading_branch" ? s->loading_ok : s->analysed)) continue;
         auto const& e = examples::extraction_of(*s, method);
         bool const main = s->point.p == preset.pressure;
         csv.row(s->point.p, s->point.q_over_p, e.phi, e.psi, e.h, method, e.phi_error, e.psi_error, e.h_error,
-                int(s->relaxed), int(main && s->usable()), int(main));
+                int(s->relaxed), int(main && s->usable(method)), int(main));
       }
-    finite = std::any_of(main_states.begin(), main_states.end(), [](auto const* s) { return s->loading_ok; });
+    finite = std::any_of(main_states.begin(), main_states.end(), [](auto const* s) { return s->analysed; });
     for (auto const* s : every)
-      if (s->loading_ok)
-        finite = finite && std::isfinite(s->loading.fit.phi) && std::isfinite(s->loading.fit.psi) &&
-                 std::isfinite(s->loading.fit.h);
+      if (s->analysed)
+        finite = finite && std::isfinite(s->plastic.fit.phi) && std::isfinite(s->plastic.fit.psi) &&
+                 std::isfinite(s->plastic.fit.h);
   }
 
-  // The fits: main method at the main pressure (the paper's), the argmaxes beside, and all pressures pooled.
+  // The fits: the primary method at the main pressure (the paper's), the argmaxes and the loading-branch reading
+  // beside, and all pressures pooled.
   std::vector<flow_fit> fits;
   for (auto const& method : methods) fits.push_back(fit_states(main_states, method, "main pressure"));
   fits.push_back(fit_states(every, "fit", "all pressures pooled"));
   auto const& F = fits.front();
+  auto const& B = fits[3];  // the loading-branch reading
+  // The grid's probed q/p at the main pressure: how far the fit is an extrapolation at 0.65.
+  double qp_top = nan_;
+  for (auto const* s : main_states)
+    if (s->usable()) qp_top = std::isfinite(qp_top) ? std::max(qp_top, s->point.q_over_p) : s->point.q_over_p;
   // A fit that had enough points must give finite numbers.
   for (auto const& f : fits)
     if (f.ok)
@@ -154,13 +160,13 @@ static int run(int argc, char** argv) {
     if (!s->usable()) continue;
     if (s->point.q_over_p < qp_lowest) {
       qp_lowest = s->point.q_over_p;
-      psi_lowest = s->loading.fit.psi;
+      psi_lowest = s->plastic.fit.psi;
     }
     if (s->point.q_over_p <= 0.1 + 1e-9) {
-      psi_low_mean += s->loading.fit.psi;
+      psi_low_mean += s->plastic.fit.psi;
       ++n_low;
     }
-    min_gap = std::min(min_gap, s->loading.fit.phi - s->loading.fit.psi);
+    min_gap = std::min(min_gap, s->plastic.fit.phi - s->plastic.fit.psi);
     ++n_gap;
   }
   psi_low_mean = n_low ? psi_low_mean / double(n_low) : nan_;
@@ -174,8 +180,8 @@ static int run(int argc, char** argv) {
                          "(analysis::stress_dilatancy_fits); standard errors from sigma^2 (X^T X)^-1")
         .member("p_Pa", preset.pressure)
         .member("main_method", "fit")
-        .member("main", "fits[0]: truncated-cosine phi, psi of the loading branch (probes with dq >= 0) at the main "
-                        "pressure, relaxed states only");
+        .member("main", "fits[0]: truncated-cosine phi, psi over the full circle of probes (Eq. yd) at the main "
+                        "pressure, relaxed states only; fits[3]: the loading-branch alternative (probes with dq >= 0)");
     j.key("fits").begin_array();
     for (auto const& f : fits) f.write(j);
     j.end_array();
@@ -187,24 +193,50 @@ static int run(int argc, char** argv) {
   }
 
   using examples::comparison;
+  using examples::row_class;
+  std::string const why_branch =
+      "the half circle dq >= 0 only: at q = 0 it keeps the axial-loading lobe where the full circle may pick the "
+      "lateral one";
   std::vector<comparison> list = {
-      comparison::within("psi0 (deg), stress-dilatancy fit", F.ok ? F.f.psi0 : nan_, 46, 5, "46 ± 0.75"),
-      comparison::within("psi'0 (deg), stress-dilatancy fit", F.ok ? F.f.psi1 : nan_, 88.3, 15, "88.3 ± 0.6"),
-      comparison::within("phi0 (deg), stress-dilatancy fit", F.ok ? F.f.phi0 : nan_, 78.9, 5, "78.9 ± 0.2"),
-      comparison::within("phi'0 (deg), stress-dilatancy fit", F.ok ? F.f.phi1 : nan_, 59.1, 15, "59.1 ± 0.4"),
-      comparison::between("contractancy -> dilatancy: q/p at fitted psi = 90 deg", F.qp_psi90, 0.4, 0.6, "0.498 (≈ 0.5)"),
-      comparison::between("psi at low q/p (deg), measured at the lowest q/p of the grid", psi_lowest, 40, 52, "≈ 45"),
-      comparison::within("psi(q/p = 0.65) from the fit (deg)", F.psi_065, 103.4, 8),
-      comparison::holds("non-associated flow: min over q/p of phi - psi (deg), measured", min_gap,
+      comparison::within("flow.psi0", "psi0 (deg), stress-dilatancy fit, full circle", F.ok ? F.f.psi0 : nan_, 46, 5,
+                         "46 ± 0.75"),
+      comparison::within("flow.psi1", "psi'0 (deg), stress-dilatancy fit, full circle", F.ok ? F.f.psi1 : nan_, 88.3,
+                         15, "88.3 ± 0.6"),
+      comparison::within("flow.phi0", "phi0 (deg), stress-dilatancy fit, full circle", F.ok ? F.f.phi0 : nan_, 78.9, 5,
+                         "78.9 ± 0.2"),
+      comparison::within("flow.phi1", "phi'0 (deg), stress-dilatancy fit, full circle", F.ok ? F.f.phi1 : nan_, 59.1,
+                         15, "59.1 ± 0.4"),
+      comparison::holds("flow.non_associated", "non-associated flow: min over q/p of phi - psi (deg), measured", min_gap,
                         std::isfinite(min_gap) && min_gap > 5, "phi != psi for all q/p", "> 5"),
+      comparison::between("flow.qp_psi90", "contractancy -> dilatancy: q/p at fitted psi = 90 deg", F.qp_psi90, 0.4,
+                          0.6, "0.498 (≈ 0.5)")
+          .as(row_class::derived, "flow.psi0, flow.psi1: (90 - psi0)/psi'0"),
+      comparison::between("flow.psi_low_qp", "psi at q = 0 (deg), measured at the lowest q/p of the grid", psi_lowest,
+                          40, 52, "≈ 45")
+          .as(row_class::derived, "the paper's number is its psi0 (flow.psi0), not a separate measurement"),
+      comparison::within("flow.psi_at_065", "psi(q/p = 0.65) from the fit (deg)", F.psi_065, 103.4, 8)
+          .as(row_class::derived, "flow.psi0 + 0.65 flow.psi1; an extrapolation beyond the highest relaxed q/p " +
+                                      comparison::number(qp_top)),
+      comparison::within("flow.psi0.loading_branch", "psi0 (deg), loading branch", B.ok ? B.f.psi0 : nan_, 46, 5,
+                         "46 ± 0.75")
+          .as(row_class::alternative, "beside flow.psi0: " + why_branch),
+      comparison::within("flow.psi1.loading_branch", "psi'0 (deg), loading branch", B.ok ? B.f.psi1 : nan_, 88.3, 15,
+                         "88.3 ± 0.6")
+          .as(row_class::alternative, "beside flow.psi1"),
+      comparison::within("flow.phi0.loading_branch", "phi0 (deg), loading branch", B.ok ? B.f.phi0 : nan_, 78.9, 5,
+                         "78.9 ± 0.2")
+          .as(row_class::alternative, "beside flow.phi0"),
+      comparison::within("flow.phi1.loading_branch", "phi'0 (deg), loading branch", B.ok ? B.f.phi1 : nan_, 59.1, 15,
+                         "59.1 ± 0.4")
+          .as(row_class::alternative, "beside flow.phi1"),
   };
 
   std::ofstream js(opt.out / "summary.json");
   polygrain::io::json_writer j(js);
   j.begin_object().member("example", "fig11_flow_rule: yield and flow directions vs q/p with stress-dilatancy fits");
   preset.write(j);
-  j.member("phi_method", "truncated-cosine least-squares fit (targets 1.12) over the axial-loading branch (probes with "
-                         "dq >= 0); raw and interpolated argmax and the full-circle fit beside")
+  j.member("phi_method", "truncated-cosine least-squares fit (docs/model.md §1.12) over the full circle of probes (Eq. "
+                         "yd); raw and interpolated argmax and the loading-branch alternative (dq >= 0) beside")
       .member("fit_ok", F.ok)
       .member("fit_note", F.note)
       .member("fit_states", F.n)
@@ -238,14 +270,14 @@ static int run(int argc, char** argv) {
 
   std::fprintf(stderr, "fig11: %zu usable states at p = %.0f kPa\n", F.n, preset.pressure / 1e3);
   for (auto const* s : main_states)
-    if (s->loading_ok)
+    if (s->analysed)
       std::fprintf(stderr,
-                   "  q/p = %.2f%s: phi = %.1f (raw %.1f, interp %.1f, full circle %.1f), psi = %.1f (raw %.1f, interp "
-                   "%.1f, full circle %.1f), lobe ratio %.3f\n",
-                   s->point.q_over_p, s->relaxed ? "" : " (not relaxed, dropped)", s->loading.fit.phi,
-                   s->loading.raw.phi, s->loading.interpolated.phi, s->analysed ? s->plastic.fit.phi : nan_,
-                   s->loading.fit.psi, s->loading.raw.psi, s->loading.interpolated.psi,
-                   s->analysed ? s->plastic.fit.psi : nan_, s->lobe_ratio);
+                   "  q/p = %.2f%s: phi = %.1f (raw %.1f, interp %.1f, loading branch %.1f), psi = %.1f (raw %.1f, "
+                   "interp %.1f, loading branch %.1f), lobe ratio %.3f\n",
+                   s->point.q_over_p, s->relaxed ? "" : " (not relaxed, dropped)", s->plastic.fit.phi,
+                   s->plastic.raw.phi, s->plastic.interpolated.phi, s->loading_ok ? s->loading.fit.phi : nan_,
+                   s->plastic.fit.psi, s->plastic.raw.psi, s->plastic.interpolated.psi,
+                   s->loading_ok ? s->loading.fit.psi : nan_, s->lobe_ratio);
     else
       std::fprintf(stderr, "  q/p = %.2f: not analysed: %s\n", s->point.q_over_p, examples::note_of(*s).c_str());
   if (F.ok)

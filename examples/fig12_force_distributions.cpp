@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: MIT
-// Fig. 12 of the paper: contact forces and orientation roses at p = preset.pressure for q/p = 0.1, 0.35, 0.65 (the
-// nearest state of the shared grid where one of these is missing): the scatter f_t/⟨f_n⟩ against f_n/⟨f_n⟩ with
+// Fig. 12 of the paper: contact forces and orientation roses at p = preset.pressure for q/p = 0.1, 0.35, 0.65: the
+// scatter f_t/⟨f_n⟩ against f_n/⟨f_n⟩ with
 // the Coulomb lines |f_t| = μ f_n, the rose Ω(ϕ) of all and Ω^s(ϕ) of sliding branch vectors, the sliding fraction
 // n_s and the mean folded orientation of the sliding branch vectors, from which the paper derives a crude flow
-// direction ψ = atan2(1 + tan(90° − m), 1 − tan(90° − m)) ≈ 97° (targets §2 Fig. 12, §1.13, §3).
+// direction ψ = atan2(1 + tan(90° − m), 1 − tan(90° − m)) ≈ 97° (docs/model.md §2, §1.13, §3). Only equilibria
+// are used: a state of the grid that did not relax is a panel "not reached" with no data and no comparison; when
+// the preset's grid lacks a q/p (smoke), the nearest relaxed state is drawn in its place, named in the panel title,
+// and its comparisons are NOT REACHED.
 // Writes forces_qp<target>.csv, roses_qp<target>.csv, fig12_states.csv and summary.json;
 // examples/figures/fig12_force_distributions.gp draws it.
 #include <cmath>
@@ -38,7 +41,7 @@ std::string qp_label(double qp) {
 }
 
 /// The paper's crude flow direction from the mean folded sliding orientation m (degrees from x̂1): sliding at
-/// 90° − m from the vertical gives ψ = atan2(1 + tan(90° − m), 1 − tan(90° − m)) (targets §2 Fig. 12: m = 38° → 97°).
+/// 90° − m from the vertical gives ψ = atan2(1 + tan(90° − m), 1 − tan(90° − m)) (docs/model.md §2: m = 38° → 97°).
 double crude_psi_deg(double m) {
   double const t = std::tan((90 - m) * deg);
   return std::atan2(1 + t, 1 - t) / deg;
@@ -46,7 +49,9 @@ double crude_psi_deg(double m) {
 
 struct panel {
   double target = 0;
-  examples::grid_state const* state = nullptr;
+  examples::grid_state const* state = nullptr;  ///< what is drawn: a relaxed state, or nullptr ("not reached")
+  bool reached = false;                         ///< state is the target itself (and relaxed)
+  std::string why_not;                          ///< why the target is not reached (empty when it is)
   forces f;
   fabric fab;
   double coulomb_on_line = 0;  ///< fraction of sliding contacts with |ft_e| = μ fn_e (to 1e-6): plumbing check
@@ -61,7 +66,7 @@ int main(int argc, char** argv) {
   auto const grid = examples::load_or_run_grid(preset, examples::grid_points(preset), opt);
   double const mu = preset.protocol.material.mu;
 
-  // The states at the main pressure; N0 := N at q = 0 there (targets §1.13).
+  // The states at the main pressure; N0 := N at q = 0 there (docs/model.md §1.13).
   std::vector<examples::grid_state const*> at_p;
   examples::grid_state const* zero = nullptr;
   for (auto const& s : grid) {
@@ -80,15 +85,30 @@ int main(int argc, char** argv) {
   for (double target : {0.1, 0.35, 0.65}) {
     panel pn;
     pn.target = target;
+    examples::grid_state const* exact = nullptr;
     for (auto const* s : at_p)
-      if (pn.state == nullptr ||
-          std::abs(s->point.q_over_p - target) < std::abs(pn.state->point.q_over_p - target) - 1e-12)
-        pn.state = s;
+      if (std::abs(s->point.q_over_p - target) < 1e-9) exact = s;
+    if (exact != nullptr) {
+      if (exact->relaxed) {
+        pn.state = exact;
+        pn.reached = true;
+      } else {
+        pn.why_not = "q/p = " + examples::comparison::number(target) + " did not relax (not reached)";
+      }
+    } else {
+      for (auto const* s : at_p)
+        if (s->relaxed && (pn.state == nullptr || std::abs(s->point.q_over_p - target) <
+                                                      std::abs(pn.state->point.q_over_p - target) - 1e-12))
+          pn.state = s;
+      pn.why_not = "q/p = " + examples::comparison::number(target) + " is not in this preset's grid";
+      if (pn.state != nullptr) pn.why_not += "; the nearest relaxed state is drawn in its place";
+    }
+    if (!pn.reached) notes += pn.why_not + "; ";
+    if (pn.state == nullptr) {
+      panels.push_back(std::move(pn));
+      continue;
+    }
     auto const& s = *pn.state;
-    if (std::abs(s.point.q_over_p - target) > 1e-9)
-      notes += "q/p = " + examples::comparison::number(target) + " is not in the grid: the nearest state q/p = " +
-               examples::comparison::number(s.point.q_over_p) + " is used; ";
-    if (!s.relaxed) notes += "the state " + s.point.name() + " did not relax (flagged); ";
     pn.f = forces::from_records(s.contacts, s.on_contour, mu);
     pn.fab = fabric::from_records(s.contacts, s.on_contour, N0, rose_bins / 2);
     std::size_t sliding = 0, on_line = 0;
@@ -105,9 +125,15 @@ int main(int argc, char** argv) {
   // Outputs, named after the paper's q/p (the state actually used is in fig12_states.csv and summary.json).
   polygrain::io::csv_writer idx((opt.out / "fig12_states.csv").string(),
                                 {"label", "target_q_over_p", "state_q_over_p", "relaxed", "mu", "N0", "a0", "a1",
-                                 "a2", "c0", "c1", "c2", "n_s", "sliding_mean_folded_deg", "mean_fn_N_per_m"});
+                                 "a2", "c0", "c1", "c2", "n_s", "sliding_mean_folded_deg", "mean_fn_N_per_m",
+                                 "drawn", "reached"});
+  double const nan = std::numeric_limits<double>::quiet_NaN();
   for (auto const& pn : panels) {
     std::string const label = qp_label(pn.target);
+    if (pn.state == nullptr) {  // not reached: the panel says so, no data
+      idx.row(label, pn.target, nan, 0, mu, N0, nan, nan, nan, nan, nan, nan, nan, nan, nan, 0, 0);
+      continue;
+    }
     auto const& s = *pn.state;
     {
       polygrain::io::csv_writer csv((opt.out / ("forces_" + label + ".csv")).string(),
@@ -127,41 +153,52 @@ int main(int argc, char** argv) {
       }
     }
     idx.row(label, pn.target, s.point.q_over_p, int(s.relaxed), mu, N0, pn.fab.a0, pn.fab.a1, pn.fab.a2, pn.fab.c0,
-            pn.fab.c1, pn.fab.c2, pn.fab.sliding_fraction(), pn.fab.sliding_mean_folded_deg, pn.f.mean_fn);
+            pn.fab.c1, pn.fab.c2, pn.fab.sliding_fraction(), pn.fab.sliding_mean_folded_deg, pn.f.mean_fn, 1,
+            int(pn.reached));
   }
 
-  // Comparisons (targets §3): the mean folded sliding orientation near failure 38° ± 5°, the crude ψ 97° ± 8°;
-  // n_s grows with q/p; at low q/p the sliding branch vectors are ⟂ to the load (folded mean > 45°).
-  auto tag = [](panel const& pn) {
-    std::string t;
-    if (std::abs(pn.state->point.q_over_p - pn.target) > 1e-9)
-      t += " [nearest state q/p = " + examples::comparison::number(pn.state->point.q_over_p) + "]";
-    if (!pn.state->relaxed) t += " [state not relaxed]";
-    return t;
-  };
+  // Comparisons (docs/model.md §3): the mean folded sliding orientation near failure 38° ± 5° (and the crude ψ
+  // 97° ± 8° derived from it); at low q/p the sliding branch vectors are ⟂ to the load (folded mean > 45°); n_s
+  // grows with q/p over the reached states (beside fig13's count c0, the paper's literal "number of sliding
+  // contacts"). A comparison needs its state reached.
   auto const& lo = panels[0];
-  auto const& mid = panels[1];
   auto const& hi = panels[2];
-  double const ns_lo = lo.fab.sliding_fraction(), ns_mid = mid.fab.sliding_fraction(), ns_hi = hi.fab.sliding_fraction();
-  bool const distinct = lo.state != mid.state && mid.state != hi.state;
   using examples::comparison;
-  std::vector<comparison> const comparisons = {
-      comparison::within("mean folded orientation of sliding branch vectors at q/p = 0.65 (deg from x1)" + tag(hi),
-                         hi.fab.sliding_mean_folded_deg, 38, 5),
-      comparison::within("crude flow direction psi = atan2(1 + tan(90 - m), 1 - tan(90 - m)) at q/p = 0.65 (deg)" +
-                             tag(hi),
-                         hi.crude_psi, 97, 8),
-      comparison::holds("n_s grows with q/p: n_s(0.1) < n_s(0.35) < n_s(0.65), n_s(0.65) quoted" + tag(lo) + tag(mid) +
-                            tag(hi),
-                        ns_hi, distinct && ns_lo < ns_mid && ns_mid < ns_hi, "n_s grows with q/p", "strictly increasing"),
-      comparison::holds("sliding branch vectors perpendicular to the load at q/p = 0.1: folded mean (deg)" + tag(lo),
-                        lo.fab.sliding_mean_folded_deg, lo.fab.sliding_mean_folded_deg > 45, "perpendicular to load",
-                        "> 45"),
+  using examples::row_class;
+  auto const needs = [](panel const& pn, comparison c) { return pn.reached ? c : std::move(c).unreached(pn.why_not); };
+  double const m_hi = hi.reached ? hi.fab.sliding_mean_folded_deg : nan;
+  double const m_lo = lo.reached ? lo.fab.sliding_mean_folded_deg : nan;
+  std::vector<double> ns;  // n_s of the reached panels, in q/p order
+  std::string ns_at;
+  for (auto const& pn : panels)
+    if (pn.reached) {
+      ns.push_back(pn.fab.sliding_fraction());
+      ns_at += (ns_at.empty() ? "" : ", ") + examples::comparison::number(pn.target);
+    }
+  bool increasing = ns.size() >= 2;
+  for (std::size_t k = 1; k < ns.size(); ++k) increasing = increasing && ns[k - 1] < ns[k];
+  std::vector<comparison> comparisons = {
+      needs(hi, comparison::within("forces.sliding_orientation_qp065",
+                                   "mean folded orientation of sliding branch vectors at q/p = 0.65 (deg from x1)",
+                                   m_hi, 38, 5)),
+      needs(lo, comparison::holds("forces.sliding_perpendicular_qp010",
+                                  "sliding branch vectors perpendicular to the load at q/p = 0.1: folded mean (deg)",
+                                  m_lo, m_lo > 45, "perpendicular to load", "> 45")),
+      needs(hi, comparison::within("forces.crude_psi_qp065",
+                                   "crude flow direction psi = atan2(1 + tan(90 - m), 1 - tan(90 - m)) at q/p = 0.65 "
+                                   "(deg)",
+                                   hi.reached ? hi.crude_psi : nan, 97, 8)
+                    .as(row_class::derived, "forces.sliding_orientation_qp065 through the paper's formula")),
+      comparison::holds("forces.ns_grows", "n_s grows with q/p over the reached states (q/p = " + ns_at + ")",
+                        ns.empty() ? nan : ns.back(), increasing, "n_s grows with q/p", "strictly increasing")
+          .as(row_class::alternative, "beside sliding.count_grows (fig13): the fraction N_s/N instead of the count"),
   };
+  if (ns.size() < 2) comparisons.back() = std::move(comparisons.back()).unreached("fewer than 2 states reached");
 
   bool finite = std::isfinite(N0);
   for (auto const& pn : panels)
-    finite = finite && std::isfinite(pn.f.mean_fn) && std::isfinite(pn.fab.a0) && std::isfinite(pn.fab.c0) &&
+    if (pn.state != nullptr)
+      finite = finite && std::isfinite(pn.f.mean_fn) && std::isfinite(pn.fab.a0) && std::isfinite(pn.fab.c0) &&
              std::isfinite(pn.fab.sliding_fraction());
   std::ofstream js(opt.out / "summary.json");
   polygrain::io::json_writer j(js);
@@ -169,7 +206,7 @@ int main(int argc, char** argv) {
   preset.write(j);
   j.member("mu", mu)
       .member("N0", N0)
-      .member("N0_definition", "coordination of the interior polygons at q/p = 0, same p (targets 1.13)")
+      .member("N0_definition", "coordination of the interior polygons at q/p = 0, same p (docs/model.md §1.13)")
       .member("rose_bins", static_cast<unsigned long long>(rose_bins))
       .member("orientation_definition",
               "phi_fold = min(|phi mod 180|, 180 - |phi mod 180|) averaged over the interior ends of sliding contacts")
@@ -177,9 +214,15 @@ int main(int argc, char** argv) {
       .member("note", notes);
   j.key("states").begin_array();
   for (auto const& pn : panels) {
+    if (pn.state == nullptr) {
+      j.begin_object().member("target_q_over_p", pn.target).member("reached", false).member("note", pn.why_not).end_object();
+      continue;
+    }
     auto const& s = *pn.state;
     j.begin_object()
         .member("target_q_over_p", pn.target)
+        .member("reached", pn.reached)
+        .member("note", pn.why_not)
         .member("state", s.point.name())
         .member("state_q_over_p", s.point.q_over_p)
         .member("probed", s.point.probed)
@@ -217,7 +260,8 @@ int main(int argc, char** argv) {
   js << '\n';
 
   for (auto const& pn : panels)
-    std::fprintf(stderr,
+    if (pn.state != nullptr)
+      std::fprintf(stderr,
                  "fig12: q/p = %.2f (state %.2f%s): %zu contacts, n_s = %.3f, c1 = %.3f, sliding mean folded = %.1f "
                  "deg, crude psi = %.1f deg, sliding on the Coulomb line %.0f %%\n",
                  pn.target, pn.state->point.q_over_p, pn.state->relaxed ? "" : ", not relaxed", pn.f.contacts(),

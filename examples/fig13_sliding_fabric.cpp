@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Fig. 13 of the paper: the fabric of the sliding contacts, Ω^s(ϕ) = (N0/2π)[c0 + c1 cos2ϕ + c2 cos4ϕ], against q/p
-// at p = 160 kPa, with N_s = c0·N0 (sliding branch vectors per interior polygon) and n_s = N_s/N (targets §2
+// at p = 160 kPa, with N_s = c0·N0 (sliding branch vectors per interior polygon) and n_s = N_s/N (docs/model.md §2
 // Fig. 13, §1.13). Interior polygons only; N0 = N of the q/p = 0 state at the same p (the c's are normalised by it).
 // Writes sliding_fabric_vs_qp.csv, summary.json, comparisons.tsv; examples/figures/fig13_sliding_fabric.gp draws it.
 #include <algorithm>
@@ -132,10 +132,19 @@ int main(int argc, char** argv) {
     }
     if (x.size() < 3) notes.push_back("fewer than 3 relaxed states: the c0 slope is a chord or NaN");
   }
+  // c0 (sliding contacts per particle) is the paper's literal "number of the sliding contacts" increasing: the
+  // measured row. c1 < 0 restates fig12's "sliding branch vectors perpendicular to the load at low q/p" with
+  // another statistic, so it stands beside that row and is not counted again.
+  using examples::row_class;
   std::vector<comparison> comparisons{
-      comparison::holds("c1 at low q/p (max over 0 < q/p <= 0.2): sliding branch vectors perpendicular to the load",
-                        max_c1_low, max_c1_low < 0, "c1 < 0", "< 0"),
-      comparison::holds("c0 rises with q/p: slope dc0/d(q/p)", c0_slope, c0_slope > 0, "rises", "> 0"),
+      comparison::holds("sliding.count_grows", "c0 rises with q/p: slope dc0/d(q/p)", c0_slope, c0_slope > 0, "rises",
+                        "> 0"),
+      comparison::holds("sliding.c1_negative_low_qp",
+                        "c1 at low q/p (max over our window 0 < q/p <= 0.2): sliding branch vectors perpendicular to "
+                        "the load",
+                        max_c1_low, max_c1_low < 0, "c1 < 0", "< 0")
+          .as(row_class::alternative, "beside forces.sliding_perpendicular_qp010 (fig12): the cos 2phi coefficient "
+                                      "instead of the folded mean"),
   };
 
   // 4. Summary.
@@ -149,7 +158,7 @@ int main(int argc, char** argv) {
   j.begin_object().member("example", "fig13_sliding_fabric: fabric c0, c1, c2 of the sliding contacts vs q/p");
   preset.write(j);
   j.member("counting", "interior polygons (not owning contour segments), both branch vectors of each contact")
-      .member("N0_definition", "N of the q/p = 0 state at the same p (targets 1.13); c0, c1, c2 are divided by it")
+      .member("N0_definition", "N of the q/p = 0 state at the same p (docs/model.md §1.13); c0, c1, c2 are divided by it")
       .member("N0", N0_main)
       .member("max_c1_low_q_over_p", max_c1_low)
       .member("slope_c0", c0_slope)

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
 // Fig. 14 of the paper: the plastic modulus h against the sliding fraction n_s = N_s/N of the reference, over
 // every probed state of every pressure, with the exponential fit h = h0 exp(−n_s/n0) by linear regression of ln h
-// and by nonlinear least squares (targets §1.12–1.14, §2 Fig. 14). h is the truncated-cosine fit of
-// plastic_from_envelope over the axial-loading branch (probes with dq ≥ 0, as Fig. 11; raw and interpolated argmax
-// and the full-circle fit beside); the fabric counts interior polygons with N0 = N of the q/p = 0 state at the
-// same p. States whose reference did not relax are flagged and dropped from the fits
-// (errata 24). The plot shows h in MPa (errata 18). Writes h_vs_ns.csv, h_fit.json, summary.json;
+// and by nonlinear least squares (docs/model.md §1.12–§1.14, §2). h is the truncated-cosine fit of
+// plastic_from_envelope over the full circle of probes, the paper's definition (Eq. yd), as in Fig. 11; the raw and
+// interpolated argmax and the loading-branch alternative (dq ≥ 0) are fitted and written beside. The fabric counts
+// interior polygons with N0 = N of the q/p = 0 state at the same p. States whose reference did not relax are
+// flagged and dropped from the fits (model.md erratum 24). The plot shows h in MPa (model.md erratum 18). Writes h_vs_ns.csv, h_fit.json, summary.json;
 // examples/figures/fig14_plastic_modulus.gp draws it.
 #include <algorithm>
 #include <cmath>
@@ -69,7 +69,7 @@ h_fit fit_h(std::vector<examples::plastic_state> const& states, std::string cons
   r.method = method;
   std::vector<double> ns, h;
   for (auto const& s : states) {
-    if (!s.usable() || !s.fabric_ok || (method == "fit_full_circle" && !s.analysed)) continue;
+    if (!s.usable(method) || !s.fabric_ok) continue;
     ns.push_back(s.n_s);
     h.push_back(examples::extraction_of(s, method).h);
   }
@@ -101,26 +101,27 @@ static int run(int argc, char** argv) {
   {
     polygrain::io::csv_writer csv((opt.out / "h_vs_ns.csv").string(),
                                   {"p", "q_over_p", "n_s", "h", "h_se", "h_raw", "h_interpolated", "N", "N0", "a",
-                                   "relaxed", "used_in_fit", "probes_unconverged", "h_full_circle", "lobe_ratio"});
+                                   "relaxed", "used_in_fit", "probes_unconverged", "h_loading_branch", "lobe_ratio"});
     for (auto const& s : states) {
       N0_of[s.point.p] = s.N0;
-      if (!s.loading_ok) continue;
-      csv.row(s.point.p, s.point.q_over_p, s.n_s, s.loading.fit.h, s.loading.fit.h_error, s.loading.raw.h,
-              s.loading.interpolated.h, s.N, s.N0, s.a, int(s.relaxed), int(s.usable() && s.fabric_ok),
-              s.probes_unconverged, s.analysed ? s.plastic.fit.h : nan_, s.lobe_ratio);
+      if (!s.analysed) continue;
+      csv.row(s.point.p, s.point.q_over_p, s.n_s, s.plastic.fit.h, s.plastic.fit.h_error, s.plastic.raw.h,
+              s.plastic.interpolated.h, s.N, s.N0, s.a, int(s.relaxed), int(s.usable() && s.fabric_ok),
+              s.probes_unconverged, s.loading_ok ? s.loading.fit.h : nan_, s.lobe_ratio);
     }
-    finite = std::any_of(states.begin(), states.end(), [](auto const& s) { return s.loading_ok; });
+    finite = std::any_of(states.begin(), states.end(), [](auto const& s) { return s.analysed; });
     for (auto const& s : states)
-      if (s.loading_ok) finite = finite && std::isfinite(s.loading.fit.h) && s.loading.fit.h > 0 && std::isfinite(s.n_s);
+      if (s.analysed) finite = finite && std::isfinite(s.plastic.fit.h) && s.plastic.fit.h > 0 && std::isfinite(s.n_s);
   }
 
   std::vector<h_fit> fits = {fit_h(states, "log-linear", "fit"), fit_h(states, "nonlinear", "fit"),
                              fit_h(states, "log-linear", "interpolated"), fit_h(states, "log-linear", "raw"),
-                             fit_h(states, "log-linear", "fit_full_circle")};
+                             fit_h(states, "log-linear", "fit_loading_branch")};
   for (auto const& f : fits)
     if (f.ok) finite = finite && std::isfinite(f.e.se_h0) && std::isfinite(f.e.se_x0);
   auto const& L = fits[0];
   auto const& NL = fits[1];
+  auto const& LB = fits[4];
 
   auto write_states = [&](polygrain::io::json_writer& j) {
     examples::write_state_list(j, states, [](examples::plastic_state const& s) { return s.usable() && s.fabric_ok; });
@@ -135,8 +136,8 @@ static int run(int argc, char** argv) {
         .member("model", "h = h0 exp(-n_s/n0); log-linear = regression of ln h on n_s (analysis::fit_exponential_log), "
                          "nonlinear = least squares in h started from it (analysis::fit_exponential_nonlinear)")
         .member("n_s", "sliding fraction N_s/N of the reference, interior polygons (analysis::fabric)")
-        .member("main", "fits[0]: log-linear with the truncated-cosine h of the loading branch (probes with dq >= 0), "
-                        "relaxed states of all pressures");
+        .member("main", "fits[0]: log-linear with the truncated-cosine h over the full circle of probes (Eq. yd), "
+                        "relaxed states of all pressures; fits[4]: the loading-branch alternative (dq >= 0)");
     j.key("fits").begin_array();
     for (auto const& f : fits) f.write(j);
     j.end_array();
@@ -146,11 +147,23 @@ static int run(int argc, char** argv) {
   }
 
   using examples::comparison;
+  using examples::row_class;
+  // The paper fits "an exponential" without saying how; the regression of ln h is the primary reading because it
+  // weights every state's relative error equally (h spans a decade), the nonlinear fit stands beside it.
   std::vector<comparison> list = {
-      comparison::between("h0 (GPa), log-linear fit", L.h0() / 1e9, 40, 160, "80.0 ± 0.4"),
-      comparison::between("n0, log-linear fit", L.n0(), 0.045, 0.09, "0.066 ± 0.002"),
-      comparison::between("h0 (GPa), nonlinear fit", NL.h0() / 1e9, 40, 160, "80.0 ± 0.4"),
-      comparison::between("n0, nonlinear fit", NL.n0(), 0.045, 0.09, "0.066 ± 0.002"),
+      comparison::between("hardening.h0", "h0 (GPa), log-linear fit, full-circle h", L.h0() / 1e9, 40, 160,
+                          "80.0 ± 0.4"),
+      comparison::between("hardening.n0", "n0, log-linear fit, full-circle h", L.n0(), 0.045, 0.09, "0.066 ± 0.002"),
+      comparison::between("hardening.h0.nonlinear", "h0 (GPa), nonlinear fit", NL.h0() / 1e9, 40, 160, "80.0 ± 0.4")
+          .as(row_class::alternative, "beside hardening.h0: least squares in h instead of ln h"),
+      comparison::between("hardening.n0.nonlinear", "n0, nonlinear fit", NL.n0(), 0.045, 0.09, "0.066 ± 0.002")
+          .as(row_class::alternative, "beside hardening.n0: least squares in h instead of ln h"),
+      comparison::between("hardening.h0.loading_branch", "h0 (GPa), log-linear fit, loading-branch h", LB.h0() / 1e9,
+                          40, 160, "80.0 ± 0.4")
+          .as(row_class::alternative, "beside hardening.h0: h from the probes with dq >= 0 only"),
+      comparison::between("hardening.n0.loading_branch", "n0, log-linear fit, loading-branch h", LB.n0(), 0.045, 0.09,
+                          "0.066 ± 0.002")
+          .as(row_class::alternative, "beside hardening.n0: h from the probes with dq >= 0 only"),
   };
 
   double const N0_main = N0_of.count(preset.pressure) ? N0_of[preset.pressure] : nan_;
@@ -158,9 +171,9 @@ static int run(int argc, char** argv) {
   polygrain::io::json_writer j(js);
   j.begin_object().member("example", "fig14_plastic_modulus: plastic modulus h vs sliding fraction n_s, all pressures");
   preset.write(j);
-  j.member("h_method", "truncated-cosine least-squares fit (targets 1.12) over the axial-loading branch (probes with "
-                       "dq >= 0); raw and interpolated argmax and the full-circle fit in h_vs_ns.csv")
-      .member("plot_units", "h in MPa on the plot (errata 18), Pa in the files")
+  j.member("h_method", "truncated-cosine least-squares fit (docs/model.md §1.12) over the full circle of probes (Eq. "
+                       "yd); raw and interpolated argmax and the loading-branch alternative (dq >= 0) in h_vs_ns.csv")
+      .member("plot_units", "h in MPa on the plot (docs/model.md erratum 18), Pa in the files")
       .member("fit_ok", L.ok)
       .member("fit_note", L.note)
       .member("fit_states", L.n)
@@ -186,13 +199,13 @@ static int run(int argc, char** argv) {
 
   std::fprintf(stderr, "fig14: %zu probed states, %zu in the fit\n", states.size(), L.n);
   for (auto const& s : states)
-    if (s.loading_ok)
+    if (s.analysed)
       std::fprintf(stderr,
-                   "  p = %3.0f kPa, q/p = %.2f%s: n_s = %.4f, h = %.3g Pa (raw %.3g, interp %.3g, full circle %.3g), "
-                   "N = %.3f, N0 = %.3f\n",
+                   "  p = %3.0f kPa, q/p = %.2f%s: n_s = %.4f, h = %.3g Pa (raw %.3g, interp %.3g, loading branch "
+                   "%.3g), N = %.3f, N0 = %.3f\n",
                    s.point.p / 1e3, s.point.q_over_p, s.relaxed ? "" : " (not relaxed, dropped)", s.n_s,
-                   s.loading.fit.h, s.loading.raw.h, s.loading.interpolated.h, s.analysed ? s.plastic.fit.h : nan_, s.N,
-                   s.N0);
+                   s.plastic.fit.h, s.plastic.raw.h, s.plastic.interpolated.h, s.loading_ok ? s.loading.fit.h : nan_,
+                   s.N, s.N0);
     else
       std::fprintf(stderr, "  p = %3.0f kPa, q/p = %.2f: not analysed: %s\n", s.point.p / 1e3, s.point.q_over_p,
                    examples::note_of(s).c_str());

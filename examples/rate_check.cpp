@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// rate_check: the paper's quasi-static criterion (targets §1.7, §3 last row, §5.1) as a tool. For a list of loading
+// rate_check: the paper's quasi-static criterion (docs/model.md §1.7, §3 last row, §5.1) as a tool. For a list of loading
 // times α4 it prepares the same sample at (p, q) recording the axial-loading stress–strain curve, probes the state
 // (Bardet) for E, ν, α, φ, ψ, h, and reports how much each changes against 2·α4 and the cheapest α4 under 5 %.
 // Writes rate_check.csv, rate_changes.csv, rate_curves.csv, rate_probes.csv and summary.json into --out.
@@ -44,7 +44,7 @@ using sim_t = protocol::lab_simulation<double>;
 namespace {
 
 constexpr double pi = 3.14159265358979323846;
-constexpr double tolerance = 0.05;  // targets §3: "< 5 %"
+constexpr double tolerance = 0.05;  // docs/model.md §3: "< 5 %"
 constexpr int points_per_stage = 4;  // curve points recorded along each axial ramp
 
 /// One point of the axial-loading curve: strains from the gauge of the relaxed isotropic state, compaction
@@ -479,7 +479,7 @@ int main(int argc, char** argv) {
   polygrain::io::json_writer j(js);
   j.begin_object()
       .member("example", "rate_check: the quasi-static criterion (halving alpha4 changes the stress-strain curve "
-                         "and E, nu, alpha, phi, psi, h by < 5 %), targets 1.7, 3, 5.1")
+                         "and E, nu, alpha, phi, psi, h by < 5 %), docs/model.md §1.7, 3, 5.1")
       .key("preset")
       .begin_object();
   preset.write(j);
@@ -571,7 +571,10 @@ int main(int argc, char** argv) {
     std::snprintf(what, sizeof what, "quasi-static: largest change of curve, E, nu, alpha, phi, psi, h from alpha4 = %g "
                                      "to 2 alpha4 (fraction)", a4);
     examples::write_comparisons(
-        j, {comparison::holds(what, change_of_a4, change_of_a4 < 0.05, "< 5 % (paper, at alpha4 = 1e4)", "< 0.05")},
+        j, {comparison::holds("protocol.quasi_static", what, change_of_a4, change_of_a4 < 0.05,
+                              "< 5 % (paper, at alpha4 = 1e4)", "< 0.05")
+                .as(examples::row_class::diagnostic, "a check of our protocol by the paper's criterion, not a result "
+                                                     "of the paper's material")},
         opt.out);
   }
   j.end_object();

@@ -1,11 +1,19 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # report.sh OUT [ARGS [FAILED...]]: writes OUT/report.md (per example: its figure and the table of every number the
-# paper quotes beside ours, with the tolerance and MATCH / MISS, from OUT/<name>/comparisons.tsv) and OUT/summary.json
-# (every OUT/<name>/summary.json under its name, plus the totals). ARGS is the option string of the run (for the
-# record); FAILED names examples that failed. Exits 1 if an example has no summary.json, or if a compared number is
-# not finite — unless POLYGRAIN_REPORT_ALLOW_NONFINITE=1 (the smoke preset: with 2 states at the main pressure some
-# fits have too few points and are NaN by design; they are then counted in the report instead).
+# paper quotes beside ours, from OUT/<name>/comparisons.tsv) and OUT/summary.json (every OUT/<name>/summary.json under
+# its name, plus the totals). ARGS is the option string of the run (for the record); FAILED names examples that
+# failed.
+#
+# How rows are counted (docs/reproduction.md): each row has a stable id and a class. Only `measured` rows are
+# counted, and each id once (the first example that shows it; later ones say where it is counted). `derived`,
+# `diagnostic`, `project rule` and `alternative` rows are listed, not counted. NOT REACHED (the paper's state did not
+# relax here, so no number of ours exists) is counted apart from MISS, and both are failures to reproduce.
+#
+# Exits 1 if an example has no summary.json, if a row has no id or an unknown class or verdict, if one id has two
+# verdicts, or if a compared number is not finite (NOT REACHED rows excepted) — unless
+# POLYGRAIN_REPORT_ALLOW_NONFINITE=1 (the smoke preset: with 2 states at the main pressure some fits have too few
+# points and are NaN by design; they are then counted in the report instead).
 set -euo pipefail
 root="$1"
 run_args="${2:-}"
@@ -20,17 +28,12 @@ for d in "$root"/*/; do
   [[ -f "$d/summary.json" || "$failed" == *" $n "* ]] && names+=("$n")
 done
 
-matches=0
-misses=0
-bad=0
+declare -A counted_in verdict_of listed
+for c in derived diagnostic "project rule" alternative; do listed[$c]=0; done
+match=0 miss=0 unreached=0 repeats=0 bad=0 malformed=0
+body="$(mktemp)"
+trap 'rm -f "$body"' EXIT
 {
-  echo "# polygrain: the paper's figures reproduced"
-  echo
-  echo "Written by \`bash scripts/reproduce.sh ${run_args}\` on $(date -u '+%Y-%m-%d %H:%M UTC') from commit" \
-    "$(git describe --always --dirty 2>/dev/null || echo unknown). Each number the paper quotes is set beside ours" \
-    "with the tolerance of the reproduction targets (§3); MISS is reported, not hidden (docs/reproduction.md" \
-    "discusses each)."
-  echo
   for n in "${names[@]}"; do
     echo "## $n"
     echo
@@ -40,13 +43,38 @@ bad=0
     fi
     [[ -f "$root/$n/$n.png" ]] && { echo "![$n]($n/$n.png)"; echo; }
     if [[ -f "$root/$n/comparisons.tsv" ]]; then
-      echo "| quantity | ours | paper | tolerance | verdict |"
-      echo "|---|---|---|---|---|"
-      while IFS=$'\t' read -r q ours paper tol verdict; do
-        [[ "$q" == quantity ]] && continue
-        echo "| $q | $ours | $paper | $tol | **$verdict** |"
-        if [[ "$verdict" == MATCH ]]; then matches=$((matches + 1)); else misses=$((misses + 1)); fi
-        [[ "$ours" =~ ^-?(nan|inf) ]] && echo "non-finite: $n: $q" >&2 && bad=$((bad + 1))
+      echo "| id | class | quantity | ours | paper | tolerance | verdict | basis |"
+      echo "|---|---|---|---|---|---|---|---|"
+      while IFS=$'\t' read -r id cls q ours paper tol verdict basis; do
+        [[ "$id" == id ]] && continue
+        case "$verdict" in MATCH | MISS | "NOT REACHED") ;; *) echo "report.sh: $n: row '$id': unknown verdict '$verdict'" >&2; malformed=$((malformed + 1)) ;; esac
+        [[ -n "$id" ]] || { echo "report.sh: $n: a row without an id ('$q')" >&2; malformed=$((malformed + 1)); }
+        shown="**$verdict**"
+        if [[ "$cls" == measured ]]; then
+          if [[ -n "${counted_in[$id]:-}" ]]; then
+            shown="$verdict (counted in ${counted_in[$id]})"
+            repeats=$((repeats + 1))
+            if [[ "${verdict_of[$id]}" != "$verdict" ]]; then
+              echo "report.sh: id '$id' is ${verdict_of[$id]} in ${counted_in[$id]} but $verdict in $n" >&2
+              malformed=$((malformed + 1))
+            fi
+          else
+            counted_in[$id]="$n"
+            verdict_of[$id]="$verdict"
+            case "$verdict" in MATCH) match=$((match + 1)) ;; MISS) miss=$((miss + 1)) ;; *) unreached=$((unreached + 1)) ;; esac
+          fi
+        elif [[ -n "${listed[$cls]+x}" ]]; then
+          listed[$cls]=$((listed[$cls] + 1))
+          shown="$verdict (not counted)"
+        else
+          echo "report.sh: $n: row '$id': unknown class '$cls'" >&2
+          malformed=$((malformed + 1))
+        fi
+        echo "| \`$id\` | $cls | $q | $ours | $paper | $tol | $shown | $basis |"
+        if [[ "$ours" =~ ^-?(nan|inf) && "$verdict" != "NOT REACHED" ]]; then
+          echo "non-finite: $n: $id" >&2
+          bad=$((bad + 1))
+        fi
       done <"$root/$n/comparisons.tsv"
       echo
     else
@@ -55,17 +83,37 @@ bad=0
     fi
     [[ -f "$root/$n/summary.json" ]] && { echo "All numbers and the run's parameters: [$n/summary.json]($n/summary.json)"; echo; }
   done
+} >"$body"
+
+counted=$((match + miss + unreached))
+not_counted=$((listed[derived] + listed[diagnostic] + listed["project rule"] + listed[alternative]))
+totals="$counted measured numbers of the paper, each counted once: **$match MATCH, $miss MISS, $unreached NOT REACHED**"
+totals+=" (a state that did not relax here). Listed, not counted: ${listed[derived]} derived, ${listed[diagnostic]}"
+totals+=" diagnostic, ${listed["project rule"]} project-rule and ${listed[alternative]} alternative rows, and"
+totals+=" $repeats repeats of a measured row in a second figure."
+{
+  echo "# polygrain: the paper's figures reproduced"
+  echo
+  echo "Written by \`bash scripts/reproduce.sh ${run_args}\` on $(date -u '+%Y-%m-%d %H:%M UTC') from commit" \
+    "$(git describe --always --dirty 2>/dev/null || echo unknown). Each number the paper quotes is set beside ours" \
+    "with the tolerance band of docs/model.md §3; MISS and NOT REACHED are reported, not hidden (docs/reproduction.md" \
+    "discusses each, and explains the classes)."
+  echo
+  echo "$totals"
+  echo
+  cat "$body"
   echo "## Totals"
   echo
-  echo "$matches MATCH, $misses MISS over ${#names[@]} examples."
+  echo "$totals"
   ((bad == 0)) || echo "$bad compared numbers are not finite (NaN: too few states for a fit)."
 } >"$root/report.md"
 
 {
   echo "{"
   echo "  \"run\": \"bash scripts/reproduce.sh ${run_args}\","
-  echo "  \"matches\": $matches,"
-  echo "  \"misses\": $misses,"
+  echo "  \"counting\": \"measured rows only, each id once; the other classes are listed, not counted\","
+  echo "  \"measured\": {\"match\": $match, \"miss\": $miss, \"not_reached\": $unreached},"
+  echo "  \"listed\": {\"derived\": ${listed[derived]}, \"diagnostic\": ${listed[diagnostic]}, \"project_rule\": ${listed["project rule"]}, \"alternative\": ${listed[alternative]}, \"repeats\": $repeats},"
   echo "  \"examples\": {"
   sep=""
   for n in "${names[@]}"; do
@@ -82,9 +130,9 @@ missing=0
 for n in "${names[@]}"; do
   [[ -f "$root/$n/summary.json" ]] || { echo "report.sh: $n wrote no summary.json" >&2; missing=$((missing + 1)); }
 done
-echo "report.sh: $root/report.md: $matches MATCH, $misses MISS, ${#names[@]} examples" >&2
+echo "report.sh: $root/report.md: measured $match MATCH, $miss MISS, $unreached NOT REACHED; $not_counted rows listed, not counted; ${#names[@]} examples" >&2
 if ((bad > 0)) && [[ "${POLYGRAIN_REPORT_ALLOW_NONFINITE:-0}" == 1 ]]; then
   echo "report.sh: $bad non-finite compared numbers, allowed (POLYGRAIN_REPORT_ALLOW_NONFINITE=1)" >&2
   bad=0
 fi
-((bad == 0 && missing == 0))
+((bad == 0 && missing == 0 && malformed == 0))

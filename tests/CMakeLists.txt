@@ -22,3 +22,6 @@ add_subdirectory(package)
 
 # Contract violations must fail to compile with the documented static_assert message.
 add_subdirectory(compile_fail)
+
+# Every citation of docs/model.md must resolve, and the old internal notes must not be cited.
+add_subdirectory(docs)

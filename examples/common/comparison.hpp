@@ -1,13 +1,16 @@
 // SPDX-License-Identifier: MIT
-// comparison: one number the paper quotes beside ours, with the tolerance of targets §3 and the verdict. Every
-// figure example writes its list as "comparisons" in summary.json; the reproduction runner
-// (scripts/report.sh) collects them into out/report.md and out/summary.json.
+// comparison: one number the paper quotes beside ours, with its tolerance band (docs/model.md §3), its verdict,
+// a stable id and its class. Every figure example writes its list as "comparisons" in summary.json and as
+// comparisons.tsv; the reproduction runner (scripts/report.sh) collects them into out/report.md and
+// out/summary.json, where only `measured` rows are counted, each id once (docs/reproduction.md, "How rows are
+// counted").
 #pragma once
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,28 +20,98 @@
 
 namespace examples {
 
+/// What a row is worth. Only `measured` rows are counted in the totals; the others are listed.
+enum class row_class {
+  measured,      ///< an independent number of ours against a number (or a stated fact) of the paper
+  derived,       ///< a closed-form function of other rows (e.g. q/p at ψ = 90° from the ψ line)
+  diagnostic,    ///< a residual or a check of the very fit or protocol that produced measured rows
+  project_rule,  ///< a criterion the paper does not state (e.g. |a1| ≤ 2 SE for "a1 = 0")
+  alternative,   ///< another reading of a measured row (another extraction or fit), reported beside it
+};
+
+inline char const* to_string(row_class c) {
+  switch (c) {
+    case row_class::measured: return "measured";
+    case row_class::derived: return "derived";
+    case row_class::diagnostic: return "diagnostic";
+    case row_class::project_rule: return "project rule";
+    case row_class::alternative: return "alternative";
+  }
+  return "?";
+}
+
+enum class verdict {
+  match,        ///< ours lies in the band
+  miss,         ///< ours lies outside the band (or could not be computed: NaN)
+  not_reached,  ///< the state the paper's number belongs to was not reached (it did not relax): no number of ours
+};
+
+inline char const* to_string(verdict v) {
+  switch (v) {
+    case verdict::match: return "MATCH";
+    case verdict::miss: return "MISS";
+    case verdict::not_reached: return "NOT REACHED";
+  }
+  return "?";
+}
+
 struct comparison {
+  std::string id;         ///< stable across runs and examples: the same number shown twice has the same id
   std::string quantity;   ///< what is compared, e.g. "yield direction phi (deg)"
-  double ours = 0;        ///< our number (NaN if it could not be computed: the verdict is then MISS)
+  double ours = 0;        ///< our number (NaN when it could not be computed or the state was not reached)
   std::string paper;      ///< the paper's value as quoted, e.g. "87.2" or "30-40"
-  std::string tolerance;  ///< the acceptance band of targets §3, e.g. "±8" or "27-43"
-  bool match = false;     ///< ours lies in the band
+  std::string tolerance;  ///< the acceptance band (docs/model.md §3), e.g. "±8" or "27 to 43"
+  verdict result = verdict::miss;
+  row_class kind = row_class::measured;
+  std::string basis;  ///< derived: the ids it is a function of; alternative: the id it stands beside and why; ...
+
+  bool match() const { return result == verdict::match; }
 
   /// |ours − paper| ≤ tol.
-  static comparison within(std::string quantity, double ours, double paper, double tol, std::string paper_text = "") {
-    comparison c{std::move(quantity), ours, paper_text.empty() ? number(paper) : paper_text, "±" + number(tol), false};
-    c.match = std::isfinite(ours) && std::abs(ours - paper) <= tol;
+  static comparison within(std::string id, std::string quantity, double ours, double paper, double tol,
+                           std::string paper_text = "") {
+    auto c = make(std::move(id), std::move(quantity), ours, paper_text.empty() ? number(paper) : paper_text,
+                  "±" + number(tol));
+    c.result = std::isfinite(ours) && std::abs(ours - paper) <= tol ? verdict::match : verdict::miss;
     return c;
   }
   /// lo ≤ ours ≤ hi.
-  static comparison between(std::string quantity, double ours, double lo, double hi, std::string paper_text) {
-    comparison c{std::move(quantity), ours, std::move(paper_text), number(lo) + " to " + number(hi), false};
-    c.match = std::isfinite(ours) && ours >= lo && ours <= hi;
+  static comparison between(std::string id, std::string quantity, double ours, double lo, double hi,
+                            std::string paper_text) {
+    auto c = make(std::move(id), std::move(quantity), ours, std::move(paper_text), number(lo) + " to " + number(hi));
+    c.result = std::isfinite(ours) && ours >= lo && ours <= hi ? verdict::match : verdict::miss;
     return c;
   }
   /// A qualitative statement of the paper checked by a boolean of ours.
-  static comparison holds(std::string quantity, double ours, bool ok, std::string paper_text, std::string rule) {
-    return {std::move(quantity), ours, std::move(paper_text), std::move(rule), ok};
+  static comparison holds(std::string id, std::string quantity, double ours, bool ok, std::string paper_text,
+                          std::string rule) {
+    auto c = make(std::move(id), std::move(quantity), ours, std::move(paper_text), std::move(rule));
+    c.result = ok ? verdict::match : verdict::miss;
+    return c;
+  }
+
+  /// The same row with its class and the reason for it (the ids it derives from, what it stands beside, ...).
+  comparison as(row_class k, std::string why) && {
+    kind = k;
+    basis = std::move(why);
+    return std::move(*this);
+  }
+  /// The same row, but the state it needs was not reached: no number of ours, verdict NOT REACHED.
+  comparison unreached(std::string why) && {
+    ours = std::numeric_limits<double>::quiet_NaN();
+    result = verdict::not_reached;
+    basis = basis.empty() ? std::move(why) : basis + "; " + why;
+    return std::move(*this);
+  }
+
+  static comparison make(std::string id, std::string quantity, double ours, std::string paper, std::string tol) {
+    comparison c;
+    c.id = std::move(id);
+    c.quantity = std::move(quantity);
+    c.ours = ours;
+    c.paper = std::move(paper);
+    c.tolerance = std::move(tol);
+    return c;
   }
 
   static std::string number(double v) {
@@ -48,25 +121,35 @@ struct comparison {
   }
 };
 
-/// Writes "comparisons": [ {quantity, ours, paper, tolerance, verdict}, ... ] into an open JSON object, and the same
-/// rows as out_dir/comparisons.tsv (tab-separated: quantities contain commas), which scripts/report.sh collects
-/// into out/report.md without a JSON parser.
+/// Writes "comparisons": [ {id, class, quantity, ours, paper, tolerance, verdict, basis}, ... ] into an open JSON
+/// object, and the same rows as out_dir/comparisons.tsv (tab-separated: quantities contain commas), which
+/// scripts/report.sh collects into out/report.md without a JSON parser. Throws on a row without an id or with a
+/// tab or newline in a field (it would corrupt the TSV).
 inline void write_comparisons(polygrain::io::json_writer& j, std::vector<comparison> const& list,
                               std::filesystem::path const& out_dir) {
+  for (auto const& c : list) {
+    if (c.id.empty()) throw polygrain::invalid_argument("write_comparisons: a row has no id: '" + c.quantity + "'");
+    for (auto const* f : {&c.id, &c.quantity, &c.paper, &c.tolerance, &c.basis})
+      if (f->find_first_of("\t\n") != std::string::npos)
+        throw polygrain::invalid_argument("write_comparisons: tab or newline in row '" + c.id + "': '" + *f + "'");
+  }
   std::ofstream tsv(out_dir / "comparisons.tsv");
   if (!tsv) throw polygrain::io_error("write_comparisons: cannot write '" + (out_dir / "comparisons.tsv").string() + "'");
-  tsv << "quantity\tours\tpaper\ttolerance\tverdict\n";
+  tsv << "id\tclass\tquantity\tours\tpaper\ttolerance\tverdict\tbasis\n";
   for (auto const& c : list)
-    tsv << c.quantity << '\t' << comparison::number(c.ours) << '\t' << c.paper << '\t' << c.tolerance << '\t'
-        << (c.match ? "MATCH" : "MISS") << '\n';
+    tsv << c.id << '\t' << to_string(c.kind) << '\t' << c.quantity << '\t' << comparison::number(c.ours) << '\t'
+        << c.paper << '\t' << c.tolerance << '\t' << to_string(c.result) << '\t' << c.basis << '\n';
   j.key("comparisons").begin_array();
   for (auto const& c : list)
     j.begin_object()
+        .member("id", c.id)
+        .member("class", to_string(c.kind))
         .member("quantity", c.quantity)
         .member("ours", c.ours)
         .member("paper", c.paper)
         .member("tolerance", c.tolerance)
-        .member("verdict", c.match ? "MATCH" : "MISS")
+        .member("verdict", to_string(c.result))
+        .member("basis", c.basis)
         .end_object();
   j.end_array();
 }

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // coordination_references(): the grid's states sorted by (p, q/p) and, per pressure, the reference coordination N0 =
-// N (interior polygons) of the q/p = 0 state at that pressure (targets §1.13), shared by the fabric figures.
+// N (interior polygons) of the q/p = 0 state at that pressure (docs/model.md §1.13), shared by the fabric figures.
 #pragma once
 
 #include <algorithm>

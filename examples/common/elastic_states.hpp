@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The elastic constants of the probed states of the shared grid (Figs. 6–9): E, ν, α, K, G from the Fourier sums of
-// targets §1.11 (with least-squares errors beside), the internal variable a = 1 − a0 of the fabric with N0 = N at
+// docs/model.md §1.11 (with least-squares errors beside), the internal variable a = 1 − a0 of the fabric with N0 = N at
 // q = 0 of the same pressure (§1.13), the Taylor fits in a of §1.14, and the files Figs. 7–9 share.
 #pragma once
 
@@ -275,11 +275,11 @@ inline void write_taylor_json(std::filesystem::path const& file, taylor_result c
   if (!os) throw polygrain::io_error("write_taylor_json: cannot write '" + file.string() + "'");
   polygrain::io::json_writer j(os);
   j.begin_object()
-      .member("model", "E = E0 + E1 a; nu = nu0 + nu1 a + nu2 a^2; alpha = alpha0 + alpha1 a (targets 1.14)")
+      .member("model", "E = E0 + E1 a; nu = nu0 + nu1 a + nu2 a^2; alpha = alpha0 + alpha1 a (docs/model.md §1.14)")
       .member("a", "1 - a0 = (N0 - N)/N0, N0 = N of the q = 0 state at the same pressure, interior polygons")
       .member("E_unit", "Pa")
       .member("method", "unweighted least squares over every relaxed probed state of every pressure; E, nu, alpha "
-                        "from the Fourier sums of targets 1.11");
+                        "from the Fourier sums of docs/model.md §1.11");
   write_taylor_members(j, t);
   j.end_object();
   os << '\n';
@@ -319,7 +319,7 @@ inline void write_states_members(polygrain::io::json_writer& j, std::vector<elas
 }
 
 /// N0 of each pressure (one entry per pressure that has a q = 0 state among `states`), and whether N0 ≈ 6
-/// (targets §3: 5.9–6.1).
+/// (docs/model.md §3: 5.9–6.1).
 inline void write_N0_members(polygrain::io::json_writer& j, std::vector<elastic_state> const& states) {
   j.key("N0_by_pressure").begin_array();
   for (auto const& s : states)
@@ -366,7 +366,7 @@ inline void write_stiffness_summary(example_options const& opt, stiffness_study 
   polygrain::io::json_writer j(os);
   j.begin_object().member("example", title);
   st.preset.write(j);
-  j.member("elastic_method", "Fourier sums of R(theta) (targets 1.11); errors from the least-squares compliance fit");
+  j.member("elastic_method", "Fourier sums of R(theta) (docs/model.md §1.11); errors from the least-squares compliance fit");
   write_taylor_members(j, st.taylor);
   write_N0_members(j, st.states);
   write_states_members(j, st.states);

@@ -20,7 +20,7 @@ struct lab_preset {
   std::string fidelity;
   int lattice = 10;                   ///< the sample is lattice × lattice Voronoi polygons
   std::size_t directions = 16;        ///< probe directions θ_k = k·360°/N
-  double magnitude = 1e3;             ///< |dσ|, Pa (targets §4: 1 kPa)
+  double magnitude = 1e3;             ///< |dσ|, Pa (docs/model.md §4: 1 kPa)
   double pressure = 160e3;            ///< p of the main states, Pa
   std::vector<double> q_over_p;       ///< the state grid of Figs. 5–11, 13, 14
   polygrain::protocol::protocol_parameters<double> protocol;

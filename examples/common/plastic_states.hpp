@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
 // The plastic response of every probed state of the shared grid (Figs. 10, 11, 14): φ, ψ, h by the
-// truncated-cosine fit (the main numbers) and by the raw and interpolated argmax, over the full circle of probes
-// (Fig. 10's κ profiles) and over the axial-loading branch dq ≥ 0 (the flow rule of Figs. 11 and 14), and the
-// coordination and sliding fraction of the reference with N0 = N of the q/p = 0 state at the same p (targets §1.13).
+// truncated-cosine fit (the main numbers) and by the raw and interpolated argmax, over the full circle of probes —
+// the paper's definition, Eq. (yd): the maximum of |dε^p| over all directions θ (docs/model.md §1.12) — and, as a
+// named alternative, over the axial-loading half dq ≥ 0 only (see plastic_state::loading for why it is reported),
+// and the coordination and sliding fraction of the reference with N0 = N of the q/p = 0 state at the same p
+// (docs/model.md §1.13).
 #pragma once
 
 #include <algorithm>
@@ -15,6 +17,7 @@
 
 #include "common/state_grid.hpp"
 #include "polygrain/analysis/fabric.hpp"
+#include "polygrain/core/error.hpp"
 #include "polygrain/analysis/plastic_response.hpp"
 #include "polygrain/analysis/probe_response.hpp"
 #include "polygrain/io/json_writer.hpp"
@@ -26,18 +29,21 @@ namespace examples {
 struct plastic_state {
   grid_point point;
   std::string name;
-  bool relaxed = false;      ///< the reference is an equilibrium (false: flagged, dropped from every fit; errata 24)
+  bool relaxed = false;      ///< the reference is an equilibrium (false: flagged, dropped from every fit; model.md erratum 24)
   bool all_relaxed = false;  ///< ... and every intermediate relaxation of its preparation converged too
   std::size_t probes = 0;    ///< probe directions in the grid (0: the grid did not probe an unrelaxed reference)
   std::size_t probes_unconverged = 0;  ///< probes with a relaxation that hit its cap (flagged, kept)
   std::size_t probes_failed = 0;       ///< probes without finite strains (the sample collapsed): left out
   bool analysed = false;              ///< plastic_from_envelope succeeded on the full circle
   std::string note;                   ///< why not (its error message) and other remarks, empty otherwise
-  polygrain::analysis::plastic_response<double> plastic;  ///< full circle of probes (Fig. 10); valid iff analysed
-  /// The same analysis over the probes of the axial-loading half θ ∈ [0°, 180°] (dq ≥ 0): the flow rule of
-  /// Figs. 11 and 14. It equals the full-circle one wherever the unloading half is elastic (q > 0); at q = 0 the
-  /// envelope has a second lobe on the lateral-loading side (dq < 0, the mirror mechanism), which the full-circle
-  /// argmax and fit may pick instead of the axial-loading one that the paper's φ0, ψ0 describe.
+  /// The full circle of probes: the paper's definition of φ, ψ, h (Eq. yd), the primary reading of Figs. 10, 11
+  /// and 14. Valid iff analysed.
+  polygrain::analysis::plastic_response<double> plastic;
+  /// The alternative reading "loading branch": the same analysis over the probes of the axial-loading half
+  /// θ ∈ [0°, 180°] (dq ≥ 0) only. It equals the full-circle one wherever the unloading half is elastic (q > 0); at
+  /// q = 0 the envelope can have a second lobe on the lateral-loading side (dq < 0, the mirror mechanism of an
+  /// isotropic state), which the full circle may pick instead of the axial-loading one. Reported beside the
+  /// primary so that the effect of that choice is visible; it is never the one compared first.
   polygrain::analysis::plastic_response<double> loading;
   bool loading_ok = false;  ///< `loading` is valid
   /// max |dε^p|/|dσ| over the probes with dq < 0 divided by the max over dq ≥ 0: ≪ 1 with one lobe, ~1 with two.
@@ -51,8 +57,11 @@ struct plastic_state {
   double n_s = std::numeric_limits<double>::quiet_NaN();  ///< sliding fraction N_s/N (independent of N0)
   double a = std::numeric_limits<double>::quiet_NaN();    ///< internal variable 1 − N/N0
 
-  /// Usable in the fits of Figs. 11 and 14: the reference relaxed and the loading-branch extraction worked.
-  bool usable() const { return relaxed && loading_ok; }
+  /// Usable in the fits of Figs. 11 and 14 by `method` (see extraction_of): the reference relaxed and that
+  /// extraction worked.
+  bool usable(std::string const& method = "fit") const {
+    return relaxed && (method == "fit_loading_branch" ? loading_ok : analysed);
+  }
 };
 
 /// The probed states of `grid` (in grid order), each analysed; never throws for a state whose extraction fails
@@ -129,20 +138,27 @@ inline std::vector<plastic_state> plastic_states(std::vector<grid_state> const& 
   return out;
 }
 
-/// The extraction of `method`: "fit" (truncated cosine, loading branch: the main numbers of Figs. 11 and 14),
-/// "interpolated" and "raw" (argmaxes of the loading branch), "fit_full_circle" (truncated cosine over every probe,
-/// as Fig. 10). Call only for a state with loading_ok (and analysed for fit_full_circle).
+/// The extraction of `method`: "fit" (truncated cosine over the full circle: the primary numbers of Figs. 10, 11
+/// and 14), "interpolated" and "raw" (argmaxes over the full circle), "fit_loading_branch" (truncated cosine over
+/// the probes with dq ≥ 0: the alternative reading). Call only for a state with s.usable(method).
 inline polygrain::analysis::plastic_response<double>::extraction const& extraction_of(plastic_state const& s,
                                                                                        std::string const& method) {
-  if (method == "raw") return s.loading.raw;
-  if (method == "interpolated") return s.loading.interpolated;
-  if (method == "fit_full_circle") return s.plastic.fit;
-  return s.loading.fit;
+  if (method == "raw") return s.plastic.raw;
+  if (method == "interpolated") return s.plastic.interpolated;
+  if (method == "fit_loading_branch") return s.loading.fit;
+  if (method != "fit") throw polygrain::invalid_argument("extraction_of: unknown method '" + method + "'");
+  return s.plastic.fit;
 }
 
-/// The state's note for outputs: the failure check (errata 24) and any extraction error.
+/// The extractions Figs. 11 and 14 report: the primary first, then the argmaxes, then the alternative reading.
+inline std::vector<std::string> const& extraction_methods() {
+  static std::vector<std::string> const m = {"fit", "interpolated", "raw", "fit_loading_branch"};
+  return m;
+}
+
+/// The state's note for outputs: the failure check (model.md erratum 24) and any extraction error.
 inline std::string note_of(plastic_state const& s) {
-  std::string n = s.relaxed ? "" : "reference did not relax (failure check, errata 24): dropped from fits";
+  std::string n = s.relaxed ? "" : "reference did not relax (failure check, model.md erratum 24): dropped from fits";
   if (s.relaxed && !s.all_relaxed) n = "an intermediate relaxation of the preparation hit its cap (kept)";
   if (!s.note.empty()) n += (n.empty() ? "" : "; ") + s.note;
   return n;

@@ -1,4 +1,4 @@
-# The calibration biaxial test (targets §2, errata 24): sigma3 constant, sigma1 raised in relaxed steps until no
+# The calibration biaxial test (docs/model.md §2, errata 24): sigma3 constant, sigma1 raised in relaxed steps until no
 # equilibrium. Left: q/p against the axial strain, with the paper's friction range sin 30° … sin 40°. Right: the
 # volumetric strain (compaction positive) against the axial strain, with the initial slope 1 - nu measured and the
 # paper's (nu = 0.07), and the slopes of the paper's dilatancy angles 20° and 30° from the last stable state.

@@ -1,6 +1,7 @@
 # Fig. 4: the branch-vector network (segments centroid -> contact point; grey interior, red sliding, light blue
 # ends on polygons of the external contour) and the 36-bin orientation rose of the interior polygons with the fit
-# (N0/2pi)(a0 + a1 cos 2phi + a2 cos 4phi), at q/p = 0 (left) and at the largest relaxed q/p (right).
+# (N0/2pi)(a0 + a1 cos 2phi + a2 cos 4phi), at q/p = 0 (top) and at the paper's q/p = 0.7 (bottom), or, when 0.7 did
+# not relax, at the largest relaxed q/p, with the replacement said in the panel titles.
 # x1 (the sigma1 axis, the load) is horizontal here; the paper draws it vertical.
 # usage: gnuplot -e "outdir='DIR'" examples/figures/fig04_branch_network.gp   (reads DIR/fig04_states.csv,
 # DIR/network_qp*.csv, DIR/rose_qp*.csv)
@@ -13,13 +14,15 @@ field(role, col) = system(sprintf("awk -F, '$1==\"%s\"{print $%d}' %s", role, co
 deg = pi/180
 
 set multiplot layout 2,2 title "Fig. 4: branch-vector network and orientation rose Omega(phi) (x_1 = sigma_1 axis, horizontal)"
+# " (in place of q/p = 0.70: not reached, did not relax)" when the drawn state replaces the paper's
+instead(role) = (field(role, 10) eq "nan" || field(role, 10) eq "") ? "" : sprintf(" (in place of q/p = %.2f: not reached)", real(field(role, 10)))
 do for [role in "zero high"] {
   label = field(role, 2)
   qp = real(field(role, 3))
   relaxed = int(field(role, 4))
   net = outdir."/network_".label.".csv"
   set size ratio -1
-  set title sprintf("network at q/p = %.2f%s", qp, relaxed ? "" : " (NOT relaxed)")
+  set title sprintf("network at q/p = %.2f%s%s", qp, relaxed ? "" : " (NOT relaxed)", instead(role))
   set xlabel "x_1 / l"
   set ylabel "x_2 / l"
   set key outside bottom center horizontal
@@ -47,7 +50,7 @@ do for [role in "zero high"] {
   set size ratio -1
   set xrange [-R:R]
   set yrange [-R:R]
-  set title sprintf("rose at q/p = %.2f: a0 = %.3f, a1 = %.3f, a2 = %.3f", qp, a0, a1, a2)
+  set title sprintf("rose at q/p = %.2f%s: a0 = %.3f, a1 = %.3f, a2 = %.3f", qp, instead(role), a0, a1, a2)
   unset xlabel
   set ylabel "Omega(phi) per polygon and radian; phi from x_1 (horizontal)"
   set key outside bottom center horizontal

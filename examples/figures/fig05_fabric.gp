@@ -19,7 +19,7 @@ ok(c) = ($3 == 1 && $4 == 1) ? column(c) : 1/0
 bad(c) = ($3 == 1 && $4 == 0) ? column(c) : 1/0
 other(c) = ($3 == 0 && $4 == 1) ? column(c) : 1/0
 
-set multiplot layout 1,2 title sprintf("Fig. 5: fabric of the branch vectors vs q/p at p = %.0f kPa, interior polygons, N0 = %.3f (paper 6.0); isotropy limit (a = 0.01) at q/p = %s (paper 0.4)", P/1e3, N0, lim)
+set multiplot layout 1,2 title sprintf("Fig. 5: fabric of the branch vectors vs q/p at p = %.0f kPa, interior polygons, N0 = %.3f (paper 6.0); isotropy limit (a < 0.01 and |alpha| < 0.02) at q/p = %s (paper 0.4, dashed)", P/1e3, N0, lim)
 set xlabel "q/p"
 set xrange [-0.03:0.75]
 set grid

@@ -16,7 +16,7 @@ set palette defined (0 "#1f3a93", 0.35 "#2ca02c", 0.7 "#f39c12", 1 "#c0392b")
 set cblabel "q/p"
 set cbrange [0:*]
 
-set multiplot layout 2,2 title sprintf("Fig. 6: elastic envelopes at p = 160 kPa, q/p = 0 (inner) ... max (outer); isotropy limit (|alpha| crosses 0.02) at q/p = %.2f (paper: 0.4)", qlim)
+set multiplot layout 2,2 title sprintf("Fig. 6: elastic envelopes at p = 160 kPa, q/p = 0 (inner) ... max (outer); isotropy limit (a < 0.01 and |alpha| < 0.02) at q/p = %.2f (paper: 0.4)", qlim)
 set title "elastic envelopes de^e(theta) (points) and the Hooke ellipses (Eq. hooke2, lines)"
 set size ratio -1
 set xlabel "de^e (10^{-6})"

@@ -1,6 +1,6 @@
 # Fig. 10: plastic profiles kappa1 (circles) and kappa2 (dots) against theta - phi, superposed over the probed
 # states at the main pressure (colour = q/p), with the truncated cosine <cos(theta - phi)>; right: the RMS misfits
-# per state against the thresholds of targets section 3.
+# per state against the thresholds of docs/model.md §3.
 # usage: gnuplot -e "outdir='DIR'" examples/figures/fig10_kappa_profiles.gp   (reads DIR/kappa_profiles.csv,
 # DIR/kappa_rms.csv, DIR/summary.json)
 if (!exists("outdir")) outdir = "out/fig10_kappa_profiles"

@@ -1,6 +1,6 @@
 # Fig. 11: yield direction phi and flow direction psi against q/p at the main pressure (truncated-cosine fit over the
-# axial-loading branch dq >= 0, with standard errors; raw and interpolated argmax and the full-circle fit as small
-# symbols; other pressures in grey), with our
+# full circle of probes, the paper's definition, with standard errors; raw and interpolated argmax and the
+# loading-branch alternative (dq >= 0) as small symbols; other pressures in grey), with our
 # stress-dilatancy lines (solid) and the paper's (dashed); right: phi - psi (non-associated flow: > 5 deg).
 # usage: gnuplot -e "outdir='DIR'" examples/figures/fig11_flow_rule.gp   (reads DIR/phi_psi_vs_qp.csv,
 # DIR/summary.json)
@@ -25,13 +25,13 @@ main(m) = strcol(6) eq m && $12 == 1
 sel(m, col) = (main(m) && $10 == 1 ? column(col) : NaN)
 
 set multiplot layout 1,2 title sprintf("Fig. 11: yield and flow directions at p = %.0f kPa; %s; paper: phi = 78.9 + 59.1 q/p, psi = 46 + 88.3 q/p", p_kPa, label)
-set title "phi (circles) and psi (squares) vs q/p, loading branch dq >= 0"
+set title "phi (circles) and psi (squares) vs q/p, full circle of probes"
 set xlabel "q/p"
 set ylabel "angle (deg)"
 set xrange [-0.05:0.75]
 set xtics 0.1
 set grid
-set yrange [10:140]
+set yrange [0:300]
 set key inside bottom right box opaque font ",8" spacing 0.8
 plot phi0 + phi1*x w l lw 2 lc rgb "#d62728" t "phi, our fit", \
      psi0 + psi1*x w l lw 2 lc rgb "#1f77b4" t "psi, our fit", \
@@ -44,8 +44,8 @@ plot phi0 + phi1*x w l lw 2 lc rgb "#d62728" t "phi, our fit", \
      csv u ($2 - 0.008):(sel("interpolated", 4)) w p pt 6 ps 0.8 lc rgb "#aec7e8" notitle, \
      csv u ($2 + 0.008):(sel("raw", 3)) w p pt 4 ps 0.8 lc rgb "#ff9896" t "phi, psi: raw argmax", \
      csv u ($2 + 0.008):(sel("raw", 4)) w p pt 4 ps 0.8 lc rgb "#aec7e8" notitle, \
-     csv u 2:(sel("fit_full_circle", 3)) w p pt 1 ps 1.2 lc rgb "#444444" t "phi, psi: full-circle fit (at q = 0 it may take the dq < 0 lobe, off scale)", \
-     csv u 2:(sel("fit_full_circle", 4)) w p pt 1 ps 1.2 lc rgb "#444444" notitle, \
+     csv u 2:(sel("fit_loading_branch", 3)) w p pt 1 ps 1.2 lc rgb "#444444" t "phi, psi: loading branch dq >= 0 only (alternative)", \
+     csv u 2:(sel("fit_loading_branch", 4)) w p pt 1 ps 1.2 lc rgb "#444444" notitle, \
      csv u 2:(strcol(6) eq "fit" && $12 == 0 && $10 == 1 ? $3 : NaN) w p pt 9 ps 1 lc rgb "#888888" t "other pressures (phi up, psi down triangles)", \
      csv u 2:(strcol(6) eq "fit" && $12 == 0 && $10 == 1 ? $4 : NaN) w p pt 11 ps 1 lc rgb "#888888" notitle, \
      csv u 2:(strcol(6) eq "fit" && $10 == 0 ? $3 : NaN) w p pt 2 ps 1.5 lc rgb "black" t "reference not relaxed (dropped)", \

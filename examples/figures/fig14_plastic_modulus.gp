@@ -1,4 +1,4 @@
-# Fig. 14: plastic modulus h (MPa, errata 18) against the sliding fraction n_s over the probed states of every
+# Fig. 14: plastic modulus h (MPa, docs/model.md erratum 18) against the sliding fraction n_s over the probed states of every
 # pressure, with our exponential fits h = h0 exp(-n_s/n0) (log-linear solid, nonlinear dashed) and the paper's
 # (h0 = 80 GPa, n0 = 0.066, dotted). Left: linear h axis, right: logarithmic.
 # usage: gnuplot -e "outdir='DIR'" examples/figures/fig14_plastic_modulus.gp   (reads DIR/h_vs_ns.csv,
@@ -29,7 +29,7 @@ nsmax = STATS_max_x
 
 set multiplot layout 1,2 title sprintf("Fig. 14: plastic modulus vs sliding fraction; %s; paper: h0 = 80.0 GPa, n0 = 0.066", label)
 do for [lg = 0:1] {
-  if (lg) { set logscale y; set title "logarithmic h axis"; set yrange [*:*] } else { unset logscale y; set title "h vs n_s (truncated-cosine h of the loading branch dq >= 0, error bars: standard error)"; set yrange [0:1.35*hmax] }
+  if (lg) { set logscale y; set title "logarithmic h axis"; set yrange [*:*] } else { unset logscale y; set title "h vs n_s (truncated-cosine h over the full circle of probes, error bars: standard error)"; set yrange [0:1.35*hmax] }
   set xlabel "n_s = N_s/N"
   set ylabel "h (MPa)"
   set xrange [0:1.1*nsmax]
@@ -42,7 +42,7 @@ do for [lg = 0:1] {
        csv u 3:(sel(0.5)):($5/1e6) w yerrorbars pt 9 ps 1.2 lc rgb "#2ca02c" t sprintf("p = %.0f kPa", p_main/2e3), \
        csv u 3:(sel(2)):($5/1e6) w yerrorbars pt 5 ps 1.1 lc rgb "#9467bd" t sprintf("p = %.0f kPa", 2*p_main/1e3), \
        csv u 3:($12 == 1 ? $7/1e6 : NaN) w p pt 6 ps 0.7 lc rgb "#aaaaaa" t "interpolated argmax h", \
-       csv u 3:($12 == 1 ? $14/1e6 : NaN) w p pt 1 ps 1.2 lc rgb "#444444" t "full-circle fit h", \
+       csv u 3:($12 == 1 ? $14/1e6 : NaN) w p pt 1 ps 1.2 lc rgb "#444444" t "loading-branch h (dq >= 0, alternative)", \
        csv u 3:($11 == 0 ? $4/1e6 : NaN) w p pt 2 ps 1.5 lc rgb "black" t "reference not relaxed (dropped)"
 }
 unset multiplot

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // bagi_strain: the incremental strain of the material inside a closed contour from the displacements of its
-// segments' midpoints (Bagi 1996; targets §1.8, errata 11): dε_ij = (1/2A) Σ_b (Δu_i^b N_j^b + Δu_j^b N_i^b).
+// segments' midpoints (Bagi 1996; docs/model.md §1.8, errata 11): dε_ij = (1/2A) Σ_b (Δu_i^b N_j^b + Δu_j^b N_i^b).
 #pragma once
 
 #include <cmath>
@@ -19,7 +19,7 @@ namespace polygrain::analysis {
 /// it into the compaction-positive (de, dγ)). Inputs, all at the reference (start) state of the increment:
 /// `segment_vectors[b]` = end − start of segment b for a counter-clockwise traversal of the contour, and
 /// `area` = A > 0 inside it; `midpoint_displacements[b]` = Δu^b of the segment's midpoint over the
-/// increment. N^b = (Δx2, −Δx1) is the outward normal of b times its length (errata 11). Exact (up to
+/// increment. N^b = (Δx2, −Δx1) is the outward normal of b times its length (docs/model.md erratum 11). Exact (up to
 /// round-off) for any affine Δu = G·x + c on a closed contour: it returns sym(G).
 template <class S>
 Eigen::Matrix<S, 2, 2> bagi_strain(std::vector<vec2<S>> const& segment_vectors,

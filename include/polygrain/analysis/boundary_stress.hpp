@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// boundary_stress: the average stress inside a closed contour from the forces its segments carry (targets
-// §1.8, errata 10): σ_ij = −(1/A) Σ_b x_i^b f_j^b, compression positive.
+// boundary_stress: the average stress inside a closed contour from the forces its segments carry (docs/model.md
+// §1.8, erratum 10): σ_ij = −(1/A) Σ_b x_i^b f_j^b, compression positive.
 #pragma once
 
 #include <cmath>
@@ -17,7 +17,7 @@ namespace polygrain::analysis {
 
 /// σ = −(1/A) Σ_b x^b ⊗ f^b, with x^b the midpoint of boundary segment b, f^b the force the outside applies
 /// to the enclosed material through b, and A > 0 the area inside the contour. The minus sign makes
-/// compression positive (the paper's Eq. (stress1) without the sign gives diag(−σ1, −σ3), errata 10).
+/// compression positive (the paper's Eq. (stress1) without the sign gives diag(−σ1, −σ3), docs/model.md erratum 10).
 /// The result is independent of the origin when Σ f^b = 0 (equilibrium), and symmetric when the moment of
 /// the f^b vanishes; it is not symmetrised here, so that an unbalanced contour remains visible.
 template <class S>

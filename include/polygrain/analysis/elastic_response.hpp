@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // elastic_response<S>: the anisotropic plane-strain elastic constants E, ν, α (and K, G) of a stress state from
-// its elastic envelope dε^e(θ) (targets §1.11, §5.4): by the discrete Fourier sums of R(θ) or by least squares.
+// its elastic envelope dε^e(θ) (docs/model.md §1.11, §5.4): by the discrete Fourier sums of R(θ) or by least squares.
 #pragma once
 
 #include <cmath>
@@ -43,7 +43,7 @@ struct elastic_response {
   /// fitted C for least squares.
   S strain_residual{};
   /// RMS_k(R_k − R_model(θ_k)) / mean_k(R_k), R_model from C(E, ν, α). On an equally spaced grid this is the
-  /// harmonic content of R(θ) beyond the 2nd harmonic (targets §5.3 asks for < 5 %).
+  /// harmonic content of R(θ) beyond the 2nd harmonic (docs/model.md §5.3 asks for < 5 %).
   S R_residual{};
 
   /// C(E, ν, α) of Eq. hooke2.

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // fabric<S>: the branch-vector orientation distribution Ω(ϕ) = (N0/2π)[a0 + a1 cos2ϕ + a2 cos4ϕ] of the interior
 // bodies and its sliding part Ω^s (c0, c1, c2), with standard errors, the fit residual and the rose histogram
-// (targets §1.13). Counting convention of contact_statistics: one branch vector per interior end of a contact.
+// (docs/model.md §1.13). Counting convention of contact_statistics: one branch vector per interior end of a contact.
 #pragma once
 
 #include <algorithm>

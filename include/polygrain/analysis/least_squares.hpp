@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // least_squares_fit<S>: (weighted) linear least squares y = Xβ with standard errors, covariance and R², and the
-// convenience fits of targets §1.14: polynomial (linear, quadratic) and h = h0·exp(−x/x0) (log-linear and
+// convenience fits of docs/model.md §1.14: polynomial (linear, quadratic) and h = h0·exp(−x/x0) (log-linear and
 // Levenberg–Marquardt), the latter returning exponential_fit<S>.
 #pragma once
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // plastic_response<S>: yield direction φ, flow direction ψ and plastic modulus h of a stress state from its
-// plastic envelope dε^p(θ) (targets §1.12, §5.7) by raw argmax, parabolic argmax and truncated-cosine fit.
+// plastic envelope dε^p(θ) (docs/model.md §1.12, §5.7) by raw argmax, parabolic argmax and truncated-cosine fit.
 #pragma once
 
 #include <algorithm>

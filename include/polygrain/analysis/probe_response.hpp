@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// probe_response<S>: one stress probe as the envelope analysis sees it (targets §1.10–1.12): its direction θ,
+// probe_response<S>: one stress probe as the envelope analysis sees it (docs/model.md §1.10–1.12): its direction θ,
 // |dσ|, (dp, dq) and the total, plastic and elastic strain vectors (de, dγ), compaction positive.
 #pragma once
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // strain_gauge<S>: the external contour of a reference state, remembered with its owners' poses, so that the
-// Bagi boundary strain of any later state relative to it can be read off (targets §1.8).
+// Bagi boundary strain of any later state relative to it can be read off (docs/model.md §1.8).
 #pragma once
 
 #include <cmath>

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // strain_vector<S>: the 2D strain increment as the pair (de, dγ) = (−(dε1+dε3), −(dε1−dε3)), de > 0 for
-// compaction (targets §1.9, errata 9), taken from the lab-frame components of an extension-positive tensor.
+// compaction (docs/model.md §1.9, errata 9), taken from the lab-frame components of an extension-positive tensor.
 #pragma once
 
 #include <cmath>

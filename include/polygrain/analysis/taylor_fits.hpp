@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// elastic_taylor_fits<S> and stress_dilatancy_fits<S>: the fits of targets §1.14 with the paper's coefficient
+// elastic_taylor_fits<S> and stress_dilatancy_fits<S>: the fits of docs/model.md §1.14 with the paper's coefficient
 // names, thin wrappers over fit_linear / fit_quadratic of least_squares.hpp (Figs. 7–9 and 11).
 #pragma once
 

@@ -23,7 +23,7 @@ namespace polygrain::boundary {
 /// The box [x_min, x_max] × [y_min, y_max]; each wall is the half-plane beyond its line (x < x_min for the
 /// left wall, and so on), infinite along the line, so a polygon in a corner meets two walls independently.
 ///
-/// Force of wall w on a polygon i that reaches beyond it (targets §1.4 with the wall as a body of infinite
+/// Force of wall w on a polygon i that reaches beyond it (docs/model.md §1.4 with the wall as a body of infinite
 /// mass): A = area of the part of i beyond the line, L = length of the line inside i (the chord), x_c = the
 /// centroid of that part, n̂ = the wall's outward normal, v_n = (v_i + ω_i ẑ×(x_c − x_i) − v_w)·n̂ (> 0 when
 /// approaching the wall),

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // external_contour<S> and compute_external_contour(): the outer boundary of the union of the polygons as a closed
-// counter-clockwise loop of pieces of polygon edges, each owned by one polygon (targets §1.5, default algorithm).
+// counter-clockwise loop of pieces of polygon edges, each owned by one polygon (docs/model.md §1.5, default algorithm).
 #pragma once
 
 #include <algorithm>
@@ -30,7 +30,7 @@ inline constexpr double contour_tolerance = 1e-9;
 /// covered on both sides, even where a gap has opened between them. Why: two neighbours of a zero-void packing
 /// that separate by a hair (from a relative rotation early in a compression) would otherwise open a crack in the
 /// union, and a line of such cracks splits the sample into islands, the largest of which was then loaded as if it
-/// were the sample. Targets §1.5 names "membrane" bridging as the alternative reading. Measured on 10×10 samples
+/// were the sample. docs/model.md §1.5 names "membrane" bridging as the alternative reading. Measured on 10×10 samples
 /// compressed to 160 kPa, seeds 1–6: 1e-5 ℓ (with bridging 1e-4 ℓ) keeps one contour for all; 1e-4 and 1e-3
 /// break chains for some seeds (short edges near a junction hidden; docs/protocol.md).
 inline constexpr double contour_membrane_width = 1e-5;
@@ -98,7 +98,7 @@ std::vector<std::pair<std::size_t, std::size_t>> contour_key(external_contour<S>
 /// candidate overlapping pairs (i, j), i ≠ j, in any order (a broad phase's output, or all pairs for small N); a
 /// pair that does not overlap is harmless, a missing overlapping pair leaves the hidden edge exposed.
 ///
-/// Algorithm (targets §1.5): for each edge of each polygon i, remove the parts lying strictly inside any paired
+/// Algorithm (docs/model.md §1.5): for each edge of each polygon i, remove the parts lying strictly inside any paired
 /// polygon j. A point on an edge of j whose outward normal is opposite to that of i's edge (a shared edge of a
 /// zero-void tiling, coincident to round-off) also counts as inside: the union covers both sides of it. Where the
 /// edges of i and j are collinear with the same orientation, the copy of the lower index is kept. The exposed

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// stress_contour<S>: the paper's stress-controlled boundary (Eq. fbound, targets §1.5): every segment of the
+// stress_contour<S>: the paper's stress-controlled boundary (Eq. fbound, docs/model.md §1.5): every segment of the
 // sample's external contour, traversed counter-clockwise, carries f^b = −σ1·Δx2 x̂1 + σ3·Δx1 x̂2 at its
 // midpoint, plus the boundary damping −m γb v; the contour is the outer boundary of the union of the polygons.
 #pragma once
@@ -60,7 +60,7 @@ class stress_contour {
       throw invalid_argument(
           polygrain::detail::concat("stress_contour: gamma_b must be finite and >= 0, got ", options.gamma_b));
     if (options.refresh_interval == 0)
-      throw invalid_argument("stress_contour: refresh_interval must be >= 1 step (targets §1.5: at most 10)");
+      throw invalid_argument("stress_contour: refresh_interval must be >= 1 step (docs/model.md §1.5: at most 10)");
   }
 
   /// The principal stresses applied from the next step on, Pa (force per unit length in 2D), compression

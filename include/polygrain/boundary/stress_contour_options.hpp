@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // stress_contour_options<S>: the parameters of the stress-controlled external contour (boundary::stress_contour):
-// boundary damping γb and where it acts, and when the contour is recomputed (targets §1.5, §1.7, errata 5, 26).
+// boundary damping γb and where it acts, and when the contour is recomputed (docs/model.md §1.5, §1.7, errata 5, 26).
 #pragma once
 
 #include <cstddef>
@@ -8,7 +8,7 @@
 
 namespace polygrain::boundary {
 
-/// Where the boundary damping −m_i γb v_i of Eq. (fbound) acts. The paper writes it per segment (errata 26);
+/// Where the boundary damping −m_i γb v_i of Eq. (fbound) acts. The paper writes it per segment (docs/model.md erratum 26);
 /// the default applies it once per boundary polygon, at its centroid, so that a polygon owning three contour
 /// pieces is not damped three times as hard. Both give the same relaxed states; only transients differ.
 enum class boundary_damping : std::uint8_t {
@@ -19,10 +19,10 @@ enum class boundary_damping : std::uint8_t {
 template <class S = double>
 struct stress_contour_options {
   /// γb, 1/s (the paper's α3 = t_b/t_s = 0.001 read literally is γb = 1000/t_s; the other reading 0.001/t_s;
-  /// errata 5: a free parameter). 0 disables the boundary damping.
+  /// docs/model.md erratum 5: a free parameter). 0 disables the boundary damping.
   S gamma_b = 0;
   boundary_damping damping = boundary_damping::per_polygon;
-  /// The contour is recomputed at least every refresh_interval steps (targets §1.5: ≤ 10) ...
+  /// The contour is recomputed at least every refresh_interval steps (docs/model.md §1.5: ≤ 10) ...
   std::size_t refresh_interval = 10;
   /// ... and also in any step where the set of contacts of a polygon on the contour changes.
   bool refresh_on_contact_change = true;

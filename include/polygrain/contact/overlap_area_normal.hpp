@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// overlap_area_normal<S>: the paper's elastic normal force F_n^e = kn·A/L_c (Tillemans & Herrmann; targets
-// §1.4), a contact-law part. A is the overlap area, L_c the length of the contact line, guarded from below.
+// overlap_area_normal<S>: the paper's elastic normal force F_n^e = kn·A/L_c (Tillemans & Herrmann;
+// docs/model.md §1.4), a contact-law part. A is the overlap area, L_c the length of the contact line, guarded from below.
 #pragma once
 
 #include <algorithm>
@@ -16,7 +16,7 @@ namespace polygrain::contact {
 /// Elastic normal part: adds F_n^e = kn·A / max(L_c, L_min) to fn and fn_elastic. Never negative for A ≥ 0.
 ///
 /// kn is a 2D stiffness (Pa: force per unit thickness per unit overlap depth, since A/L_c is a depth).
-/// L_min guards the division (targets §1.3: L_c ≥ 1e-9 ℓ). convex_overlap already floors L_c at a fraction of
+/// L_min guards the division (docs/model.md §1.3: L_c ≥ 1e-9 ℓ). convex_overlap already floors L_c at a fraction of
 /// the overlap's principal length, so the guard only catches what slips through that (a hand-built geometry,
 /// a degenerate overlap); it must be set relative to the lattice length ℓ, because the law cannot know ℓ:
 /// make_paper_law() uses 1e-9 ℓ, the default 1e-9 assumes ℓ = 1 in the caller's length unit.

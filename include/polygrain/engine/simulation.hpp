@@ -345,7 +345,7 @@ class simulation {
 
   void find_candidate_pairs() { m_broad_phase.find_pairs(m_bodies.x, m_radius, m_candidates); }
 
-  // Narrow phase: the overlap of every candidate pair; n̂ ⟂ C oriented from i to j (targets §1.3).
+  // Narrow phase: the overlap of every candidate pair; n̂ ⟂ C oriented from i to j (docs/model.md §1.3).
   void find_contacts() {
     m_keys.clear();
     m_contacts.clear();

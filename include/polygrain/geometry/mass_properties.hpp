@@ -17,7 +17,7 @@ namespace polygrain::geometry {
 
 /// Area A, centroid, mass m = ρA and moment of inertia about the centroid
 /// I = ρ ∫ |r − c|² dA = (ρ/12) Σ_k (x_k y_{k+1} − x_{k+1} y_k)(x_k² + x_k x_{k+1} + x_{k+1}² + y_k² + y_k y_{k+1} + y_{k+1}²)
-/// with (x_k, y_k) relative to the centroid (targets §1.2 item 5).
+/// with (x_k, y_k) relative to the centroid (docs/model.md §1.2 item 5).
 template <class S>
 struct mass_properties {
   S area{};

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // overlap<S>: what the narrow phase knows about two overlapping convex polygons: the overlap area A, its
 // centroid (the force application point x_c), the boundary crossings C_k and the contact line C of the
-// paper (targets §1.3). Produced by convex_overlap() with any overlap strategy.
+// paper (docs/model.md §1.3). Produced by convex_overlap() with any overlap strategy.
 #pragma once
 
 #include <cstddef>
@@ -38,7 +38,7 @@ struct overlap {
   /// pairs (2k, 2k+1) bound the pieces of ∂P_a inside P_b. Always an even number.
   polygrain::detail::small_vector<point_type, inline_crossings> points;
 
-  /// The contact line C (targets §1.3): chords c_k = points[2k+1] − points[2k], each flipped to point along
+  /// The contact line C (docs/model.md §1.3): chords c_k = points[2k+1] − points[2k], each flipped to point along
   /// the longest chord, summed. Its sign is arbitrary (the contact law orients n̂ from a to b); its length is
   /// L_c. See contact_line_kind for the fallbacks, documented in docs/geometry.md.
   point_type contact_line{};

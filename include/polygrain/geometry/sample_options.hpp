@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // sample_options: how build_sample() turns a periodic tessellation into a finite sample: with the complete cells
-// and their jagged outline (the paper, targets §1.2 item 4), or cut to the lattice rectangle (straight sides).
+// and their jagged outline (the paper, docs/model.md §1.2 item 4), or cut to the lattice rectangle (straight sides).
 #pragma once
 
 namespace polygrain::geometry {

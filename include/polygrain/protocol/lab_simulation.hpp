@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // lab_simulation<S, Integrator> and make_lab_simulation(): the paper's virtual laboratory as one type: a Voronoi
-// sample with the paper's contact law inside the stress-controlled external contour (targets §1.4–§1.7).
+// sample with the paper's contact law inside the stress-controlled external contour (docs/model.md §1.4–§1.7).
 #pragma once
 
 #include "polygrain/boundary/stress_contour.hpp"

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // loading_mode: the principal modes of loading of Table I of the paper, with the 135°/315° rows corrected
-// (targets §1.9 and errata 6: 135° gives dσ1 = 0, dσ3 < 0, lateral *stretching*; 315° lateral *loading*).
+// (docs/model.md §1.9 and errata 6: 135° gives dσ1 = 0, dσ3 < 0, lateral *stretching*; 315° lateral *loading*).
 #pragma once
 
 #include <cmath>

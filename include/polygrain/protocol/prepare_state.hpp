@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// prepare_state(): bring a sample to the stress state (p, q) as the paper does (targets §1.10): isotropic
+// prepare_state(): bring a sample to the stress state (p, q) as the paper does (docs/model.md §1.10): isotropic
 // compression to σ1 = σ3 = p − q, then axial loading of σ1 to p + q at constant σ3, then relaxation.
 #pragma once
 

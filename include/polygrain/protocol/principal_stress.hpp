@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // principal_stress<S>: a stress state by its principal components σ1 (along x̂1, the axial direction) and σ3 (along
-// x̂2, lateral), compression positive, with p = (σ1+σ3)/2 and q = (σ1−σ3)/2 (2D; targets §1.9).
+// x̂2, lateral), compression positive, with p = (σ1+σ3)/2 and q = (σ1−σ3)/2 (2D; docs/model.md §1.9).
 #pragma once
 
 namespace polygrain::protocol {

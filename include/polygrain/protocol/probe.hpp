@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // bardet_probe() and calvetti_probe(): one stress probe in the direction θ on a clone of a reference state
-// (targets §1.10). Each is a pure function of (reference state, reference stress, θ, |dσ|, parameters).
+// (docs/model.md §1.10). Each is a pure function of (reference state, reference stress, θ, |dσ|, parameters).
 #pragma once
 
 #include <algorithm>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // probe_result<S>: what one load–unload probe in the direction θ measured: the total strain dε of the loaded state,
 // the plastic strain dε^p left after unloading (Bardet) or the no-slip strain dε^ns (Calvetti), and how well each
-// relaxation converged (targets §1.10).
+// relaxation converged (docs/model.md §1.10).
 #pragma once
 
 #include <Eigen/Core>
@@ -55,7 +55,7 @@ analysis::probe_response<S> response_of(probe_result<S> const& bardet) {
 }
 
 /// Calvetti's reading of the same direction: dε from the Bardet probe, dε^e := dε^ns from the no-slip probe and
-/// dε^p = dε − dε^ns (targets §1.10).
+/// dε^p = dε − dε^ns (docs/model.md §1.10).
 template <class S>
 analysis::probe_response<S> response_of(probe_result<S> const& bardet, probe_result<S> const& calvetti) {
   analysis::probe_response<S> r = response_of(bardet);

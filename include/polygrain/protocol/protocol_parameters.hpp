@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // protocol_parameters<S>: everything a virtual-laboratory run needs besides the sample: the material (the paper's
 // contact law parameters), the time step, the loading time α4, the boundary damping, the ramp profile, the
-// preparation stages and the relaxation criteria (targets §1.7, §1.10, §4). Times are in units of t_s.
+// preparation stages and the relaxation criteria (docs/model.md §1.7, §1.10, §4). Times are in units of t_s.
 #pragma once
 
 #include <cmath>
@@ -23,12 +23,12 @@ struct protocol_parameters {
   /// docs/protocol.md); 0.02 keeps a factor 2. gear5 would need ≤ 0.002 t_s (docs/integrators.md).
   S dt = S(0.02);
   S alpha4 = S(1e4);  ///< loading time of one ramp t0 = α4·t_s (the paper's value; quick presets use less)
-  /// γb·t_s (errata 5: the paper's α3 = 0.001 is ambiguous; a free parameter). 1 relaxes a 10×10 sample at
+  /// γb·t_s (docs/model.md erratum 5: the paper's α3 = 0.001 is ambiguous; a free parameter). 1 relaxes a 10×10 sample at
   /// 160 kPa to an unbalanced force of 1e-6⟨f_n⟩ within ~200 t_s of the end of the ramp (docs/protocol.md).
   S gamma_b = S(1);
   boundary::boundary_damping damping = boundary::boundary_damping::per_polygon;
   ramp_shape shape = ramp_shape::linear;
-  /// Preparation: each ramp raises σ by at most stage_fraction·p, over t0, then relaxes (targets §4: 0.1 p).
+  /// Preparation: each ramp raises σ by at most stage_fraction·p, over t0, then relaxes (docs/model.md §4: 0.1 p).
   S stage_fraction = S(0.1);
   relaxation_criteria<S> relaxation;
   /// Relax only after the last stage of a preparation (true) or after every stage (false, §4's literal text).

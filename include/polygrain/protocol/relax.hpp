@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // relax(): run a simulation at its current boundary load until relaxation_criteria hold or the cap is reached,
-// and report what was measured (targets §4). Also the helpers that measure the criteria.
+// and report what was measured (docs/model.md §4). Also the helpers that measure the criteria.
 #pragma once
 
 #include <algorithm>

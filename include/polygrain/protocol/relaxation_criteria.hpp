@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
-// relaxation_criteria<S>: when a sample held at constant boundary stress counts as relaxed (targets §4): boundary
+// relaxation_criteria<S>: when a sample held at constant boundary stress counts as relaxed (docs/model.md §4): boundary
 // strain drift, unbalanced force and kinetic energy below thresholds, with a cap on the time spent.
 #pragma once
 
 namespace polygrain::protocol {
 
 /// Times are in units of t_s. All three criteria must hold at a check, at least min_time after the start.
-/// Defaults follow targets §4 where it gives numbers; the drift tolerance is absolute (a strain), to be set
+/// Defaults follow docs/model.md §4 where it gives numbers; the drift tolerance is absolute (a strain), to be set
 /// ≪ the smallest plastic strain being measured (§4: 1e-3 × min |dε^p|).
 template <class S = double>
 struct relaxation_criteria {

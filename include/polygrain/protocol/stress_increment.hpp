@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // stress_increment<S>: the stress probe dσ̃(θ) = |dσ|(cos θ, sin θ) in the (dp, dq) plane and its principal
-// components dσ1 = dp + dq (axial, along x̂1) and dσ3 = dp − dq (lateral, along x̂2) (targets §1.9).
+// components dσ1 = dp + dq (axial, along x̂1) and dσ3 = dp − dq (lateral, along x̂2) (docs/model.md §1.9).
 #pragma once
 
 #include <cmath>

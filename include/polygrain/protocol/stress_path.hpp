@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // stress_path<S>: a ramp of the principal stresses (σ1, σ3) from one state to another over a loading time t0,
-// linear by default (targets §1.10, §4), as the stress-controlled boundary follows it step by step.
+// linear by default (docs/model.md §1.10, §4), as the stress-controlled boundary follows it step by step.
 #pragma once
 
 #include <algorithm>
@@ -31,7 +31,7 @@ class stress_path {
   static stress_path from_principal(principal from, principal to, S duration, ramp_shape shape = ramp_shape::linear) {
     return stress_path(from, to, duration, shape);
   }
-  /// p = (σ1+σ3)/2, q = (σ1−σ3)/2 (targets §1.9).
+  /// p = (σ1+σ3)/2, q = (σ1−σ3)/2 (docs/model.md §1.9).
   static stress_path from_pq(S p_from, S q_from, S p_to, S q_to, S duration, ramp_shape shape = ramp_shape::linear) {
     return stress_path({p_from + q_from, p_from - q_from}, {p_to + q_to, p_to - q_to}, duration, shape);
   }

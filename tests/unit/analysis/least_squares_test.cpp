@@ -267,7 +267,7 @@ TEST_CASE("least squares: the Taylor and stress-dilatancy wrappers name the coef
   CHECK(s.phi1 == Approx(59.1).epsilon(1e-13));
   CHECK(s.psi0 == Approx(46).epsilon(1e-13));
   CHECK(s.psi1 == Approx(88.3).epsilon(1e-13));
-  CHECK(s.q_over_p_at_psi(90) == Approx(0.498).margin(5e-4));   // targets §2, Fig. 11
+  CHECK(s.q_over_p_at_psi(90) == Approx(0.498).margin(5e-4));   // docs/model.md §2, Fig. 11
   CHECK(s.psi0 + s.psi1 * 0.65 == Approx(103.4).margin(0.05));  // ψ(0.65)
   REQUIRE_THROWS_AS(pa::stress_dilatancy_fits<>::from(qp, phi, std::vector<double>(3)), polygrain::invalid_argument);
   REQUIRE_THROWS_AS(pa::elastic_taylor_fits<>::from(a, E, nu, std::vector<double>(2)), polygrain::invalid_argument);

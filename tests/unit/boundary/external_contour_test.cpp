@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Tests of compute_external_contour(): single polygon, union of two squares, zero-void Voronoi sample and the same
-// sample with slightly overlapping neighbours, the discrete identities of targets §1.5, errors.
+// sample with slightly overlapping neighbours, the discrete identities of docs/model.md §1.5, errors.
 #include <polygrain/boundary/external_contour.hpp>
 #include <polygrain/core/error.hpp>
 #include <polygrain/geometry/convex_overlap.hpp>
@@ -71,7 +71,7 @@ void check_closed_ccw(external_contour<double> const& c, double tol) {
   REQUIRE(c.area > 0);
 }
 
-// The discrete identities of targets §1.5 for a closed CCW loop with midpoint application points.
+// The discrete identities of docs/model.md §1.5 for a closed CCW loop with midpoint application points.
 void check_identities(external_contour<double> const& c, double scale) {
   double sxdy = 0, sydx = 0, sxdx = 0, sydy = 0, torque = 0;
   pt force(0, 0);

@@ -157,7 +157,7 @@ TEST_CASE("contact: make_paper_law from the paper's dimensionless parameters", "
   pc::paper_law_parameters<double> const p;  // the paper's values
   double const ts = std::sqrt(2650 * 1e-6 / 160e6);
   CHECK(p.characteristic_time() == Approx(ts));
-  CHECK(ts == Approx(4.07e-6).epsilon(1e-3));  // targets §4
+  CHECK(ts == Approx(4.07e-6).epsilon(1e-3));  // docs/model.md §4
   auto const law = pc::make_paper_law(p);
   CHECK(law.part<0>().kn() == 160e6);
   CHECK(law.part<0>().min_length() == Approx(1e-12));  // 1e-9 ℓ

@@ -124,7 +124,7 @@ TEST_CASE("contact: cundall_strack return mapping caps at μ·F_n^e and re-stick
   f = tangential_step(cs, h, 40.0, 10.0, 0.01);  // sustained sliding: stays on the cap
   CHECK(f.ft_elastic == Approx(20.0));
   CHECK(f.sliding);
-  // Reversal: the spring unloads at once (the literal Θ-gate would stay frozen at the cap, errata 14).
+  // Reversal: the spring unloads at once (the literal Θ-gate would stay frozen at the cap, docs/model.md erratum 14).
   f = tangential_step(cs, h, 40.0, -1.0, 0.01);
   CHECK(h.xi_t == Approx(0.04));
   CHECK(f.ft_elastic == Approx(16.0));

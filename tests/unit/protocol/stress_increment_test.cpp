@@ -19,7 +19,7 @@ TEST_CASE("protocol: Table I rows, with 135° and 315° corrected", "[protocol][
   auto const s90 = inc::from_direction(90, m);
   CHECK((s90.dp == 0 && s90.dq > 0));
   auto const s135 = inc::from_direction(135, m);
-  CHECK((s135.dsigma1 == 0 && s135.dsigma3 < 0));  // lateral stretching (paper: "loading", errata 6)
+  CHECK((s135.dsigma1 == 0 && s135.dsigma3 < 0));  // lateral stretching (paper: "loading", docs/model.md erratum 6)
   CHECK(principal_loading_mode(135.0) == loading_mode::lateral_stretching);
   auto const s180 = inc::from_direction(180, m);
   CHECK((s180.dp < 0 && s180.dq == 0));

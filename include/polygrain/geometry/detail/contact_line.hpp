@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Private: the contact line C from the ordered crossings (targets §1.3), with the fallbacks that keep
+// Private: the contact line C from the ordered crossings (docs/model.md §1.3), with the fallbacks that keep
 // kn·A/L_c finite and continuous. Shared by every overlap strategy so that they agree by construction.
 #pragma once
 
