@@ -4,7 +4,7 @@
 
 namespace polygrain::contact {
 
-/// v^c = v_i − v_j + ω_i × ℓ_i − ω_j × ℓ_j (targets §1.4, errata 12): the velocity of i relative to j at x_c.
+/// v^c = v_i − v_j + ω_i × ℓ_i − ω_j × ℓ_j (docs/model.md §1.4, errata 12): the velocity of i relative to j at x_c.
 template <class S>
 struct contact_kinematics {
   S vn{};     ///< v^c·n̂: > 0 when the bodies approach

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // viscous_damping<S>: the paper's viscous contact forces γn·m·v_n (normal) and γt·m·v_t (tangential), with
-// m the effective mass of the pair (targets §1.4, errata 1), a contact-law part without history.
+// m the effective mass of the pair (docs/model.md §1.4, errata 1), a contact-law part without history.
 #pragma once
 
 #include "polygrain/contact/contact_force.hpp"
