@@ -28,6 +28,13 @@ for d in "$root"/*/; do
   [[ -f "$d/summary.json" || "$failed" == *" $n "* ]] && names+=("$n")
 done
 
+# A TSV field as a Markdown table cell: a literal | would end the cell, and <cos 2phi> would be read as HTML.
+cell() {
+  local v="${1//|/\\|}"
+  v="${v//</\&lt;}"
+  printf '%s' "${v//>/\&gt;}"
+}
+
 declare -A counted_in verdict_of listed
 for c in derived diagnostic "project rule" alternative; do listed[$c]=0; done
 match=0 miss=0 unreached=0 repeats=0 bad=0 malformed=0
@@ -70,7 +77,7 @@ trap 'rm -f "$body"' EXIT
           echo "report.sh: $n: row '$id': unknown class '$cls'" >&2
           malformed=$((malformed + 1))
         fi
-        echo "| \`$id\` | $cls | $q | $ours | $paper | $tol | $shown | $basis |"
+        echo "| \`$id\` | $cls | $(cell "$q") | $ours | $(cell "$paper") | $(cell "$tol") | $shown | $(cell "$basis") |"
         if [[ "$ours" =~ ^-?(nan|inf) && "$verdict" != "NOT REACHED" ]]; then
           echo "non-finite: $n: $id" >&2
           bad=$((bad + 1))

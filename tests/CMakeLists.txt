@@ -25,3 +25,10 @@ add_subdirectory(compile_fail)
 
 # Every citation of docs/model.md must resolve, and the old internal notes must not be cited.
 add_subdirectory(docs)
+
+# scripts/report.sh counts measured rows once per id and fails on inconsistent rows (fixture trees, no simulation).
+find_program(POLYGRAIN_TEST_BASH bash)
+if(POLYGRAIN_TEST_BASH)
+  add_test(NAME reproduction.report_counting
+           COMMAND ${POLYGRAIN_TEST_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/report/check_report_counting.sh)
+endif()

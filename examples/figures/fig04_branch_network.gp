@@ -15,7 +15,7 @@ deg = pi/180
 
 set multiplot layout 2,2 title "Fig. 4: branch-vector network and orientation rose Omega(phi) (x_1 = sigma_1 axis, horizontal)"
 # " (in place of q/p = 0.70: not reached, did not relax)" when the drawn state replaces the paper's
-instead(role) = (field(role, 10) eq "nan" || field(role, 10) eq "") ? "" : sprintf(" (in place of q/p = %.2f: not reached)", real(field(role, 10)))
+instead(role) = (field(role, 10) eq "nan" || field(role, 10) eq "") ? "" : sprintf(" (for %.2f: not reached)", real(field(role, 10)))
 do for [role in "zero high"] {
   label = field(role, 2)
   qp = real(field(role, 3))

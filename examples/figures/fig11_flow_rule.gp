@@ -31,7 +31,7 @@ set ylabel "angle (deg)"
 set xrange [-0.05:0.75]
 set xtics 0.1
 set grid
-set yrange [0:300]
+set yrange [-100:300]
 set key inside bottom right box opaque font ",8" spacing 0.8
 plot phi0 + phi1*x w l lw 2 lc rgb "#d62728" t "phi, our fit", \
      psi0 + psi1*x w l lw 2 lc rgb "#1f77b4" t "psi, our fit", \
