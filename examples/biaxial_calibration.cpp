@@ -215,13 +215,13 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "biaxial_calibration: after failure: %s\n", e.what());
     }
   }
-  std::string const mode = !failed ? "no failure"
-                           : !motion_measured ? "the contour came apart"
-                           : motion.share3 > 0.5 ? (motion.top_on_contour >= 2
-                                                        ? "local: a few contour polygons move (extrusion at the boundary)"
-                                                        : "local: a few interior polygons move")
-                                                 : "distributed over the sample";
-
+  std::string const mode =
+      !failed            ? "no failure"
+      : !motion_measured ? "the contour came apart"
+      : motion.share3 > 0.5
+          ? (motion.top_on_contour >= 2 ? "local: a few contour polygons move (extrusion at the boundary)"
+                                        : "local: a few interior polygons move")
+          : "distributed over the sample";
 
   {
     polygrain::io::csv_writer csv((opt.out / "biaxial.csv").string(),
@@ -378,9 +378,10 @@ int main(int argc, char** argv) {
   j.member("E_init_Pa", E)
       .member("E_init_over_kn", E / prm.material.kn)
       .member("nu_init", nu)
-      .member("nu_definition",
-              "2D (docs/model.md §1.11): slope of volumetric vs axial strain = 1 - nu, i.e. nu = -deps22/deps11 over the "
-              "first step of dsigma1 from the isotropic state")
+      .member(
+          "nu_definition",
+          "2D (docs/model.md §1.11): slope of volumetric vs axial strain = 1 - nu, i.e. nu = -deps22/deps11 over the "
+          "first step of dsigma1 from the isotropic state")
       .member("nu_second_step_tangent", nu2)
       .member("tangent_steps_q_over_p_le_0_1", static_cast<unsigned long long>(n_fit))
       .member("E_tangent_median_Pa", E_fit)
@@ -422,10 +423,10 @@ int main(int argc, char** argv) {
     using examples::comparison;
     examples::write_comparisons(
         j,
-        {comparison::between("biaxial.nu_init", "initial Poisson ratio nu (2D: slope of eps_v vs eps_a = 1 - nu)", nu, 0.04, 0.10,
-                             "0.07"),
-         comparison::between("biaxial.friction_angle", "friction angle phi_f = asin(max stable q/p) (deg)", phi, 27,
-                             43, "30-40"),
+        {comparison::between("biaxial.nu_init", "initial Poisson ratio nu (2D: slope of eps_v vs eps_a = 1 - nu)", nu,
+                             0.04, 0.10, "0.07"),
+         comparison::between("biaxial.friction_angle", "friction angle phi_f = asin(max stable q/p) (deg)", phi, 27, 43,
+                             "30-40"),
          comparison::between("biaxial.dilatancy_angle", "dilatancy angle psi_d = asin(-de/dgamma) near the peak (deg)",
                              psi, 15, 35, "20-30")},
         opt.out);

@@ -36,7 +36,8 @@ int main(int argc, char** argv) {
 
   // 1. The reference state.
   auto sim = protocol::make_lab_simulation(preset.sample(), prm);
-  polygrain::io::progress_meter prep("fig03: preparing (200, 120) kPa, ramps", double(protocol::preparation_stages(p, q, prm)));
+  polygrain::io::progress_meter prep("fig03: preparing (200, 120) kPa, ramps",
+                                     double(protocol::preparation_stages(p, q, prm)));
   auto const report = protocol::prepare_state(sim, p, q, prm, &prep);
   prep.finish();
   auto const& load = sim.boundary().load();
@@ -100,8 +101,8 @@ int main(int argc, char** argv) {
 
   // 4. The summary, with the paper's numbers (docs/model.md §3: φ 87.2° ± 8°, ψ 76.7° ± 10°; errata 23: the paper's
   // own fit at q/p = 0.25 gives φ = 93.7°, ψ = 68.1°).
-  bool const finite = std::isfinite(plastic.fit.phi) && std::isfinite(plastic.fit.psi) && std::isfinite(plastic.fit.h) &&
-                      std::isfinite(elastic.E);
+  bool const finite = std::isfinite(plastic.fit.phi) && std::isfinite(plastic.fit.psi) &&
+                      std::isfinite(plastic.fit.h) && std::isfinite(elastic.E);
   std::ofstream js(opt.out / "summary.json");
   polygrain::io::json_writer j(js);
   j.begin_object().member("example", "fig03_envelopes: load-unload envelopes at sigma1 = 200 kPa, sigma3 = 120 kPa");
@@ -113,7 +114,8 @@ int main(int argc, char** argv) {
       .member("preparation_relaxed", report.all_relaxed)
       .member("contour_topology_changes", static_cast<unsigned long long>(report.topology_changes))
       .member("all_probes_converged", all_converged)
-      .member("phi_method", "truncated-cosine least-squares fit (docs/model.md §1.12); raw and interpolated argmax beside")
+      .member("phi_method",
+              "truncated-cosine least-squares fit (docs/model.md §1.12); raw and interpolated argmax beside")
       .member("phi_deg", plastic.fit.phi)
       .member("phi_se_deg", plastic.fit.phi_error)
       .member("psi_deg", plastic.fit.psi)
@@ -131,8 +133,7 @@ int main(int argc, char** argv) {
       .member("E_Pa", elastic.E)
       .member("nu", elastic.nu)
       .member("alpha", elastic.alpha)
-      .member("reversal_plasticity_max_rel", worst_reversal)
-      ;
+      .member("reversal_plasticity_max_rel", worst_reversal);
   // The paper's numbers of Fig. 3 belong to an equilibrium: if the reference did not relax, there is no number.
   using examples::comparison;
   using examples::row_class;

@@ -99,7 +99,8 @@ int main(int argc, char** argv) {
   // definition Fig. 5 shares: a < 0.01 and |α| < 0.02 (common/isotropy_limit.hpp).
   std::vector<std::string> notes;
   for (auto const& s : states)
-    if (!(s.relaxed && s.has_elastic)) notes.push_back("skipped " + s.point.name() + " in the isotropy limit: " + s.note);
+    if (!(s.relaxed && s.has_elastic))
+      notes.push_back("skipped " + s.point.name() + " in the isotropy limit: " + s.note);
   auto const limit = examples::isotropy_limit_of(states);
   if (!limit.note.empty()) notes.push_back(limit.note);
   // Over the paper's window q/p ≤ 0.4 (its isotropy limit, so a diagnostic, not a comparison): max |α| and the
@@ -122,7 +123,8 @@ int main(int argc, char** argv) {
   polygrain::io::json_writer j(js);
   j.begin_object().member("example", "fig06_elastic_envelopes: elastic envelopes de^e(theta) for every q/p at p");
   preset.write(j);
-  j.member("elastic_method", "Fourier sums of R(theta) (docs/model.md §1.11); least-squares compliance fit with errors beside")
+  j.member("elastic_method",
+           "Fourier sums of R(theta) (docs/model.md §1.11); least-squares compliance fit with errors beside")
       .member("isotropy_rule", "a < 0.01 and |alpha| < 0.02 (docs/model.md §3), walking up in q/p from q = 0")
       .member("isotropy_limit_last_isotropic_qp", limit.last_isotropic)
       .member("isotropy_limit_first_departed_qp", limit.first_departed)

@@ -23,7 +23,8 @@ int main(int argc, char** argv) {
                          t.nu_ok && slope > 0, "nu increases with a", "> 0"),
        comparison::holds("stiffness.nu_quadratic_r2", "nu(a) quadratic fit: R^2", f.r_squared_nu,
                          t.nu_ok && f.r_squared_nu >= 0.9, "quadratic", "R^2 >= 0.9")
-           .as(examples::row_class::project_rule, "the paper fits a parabola and states no goodness; R^2 >= 0.9 is ours")});
+           .as(examples::row_class::project_rule,
+               "the paper fits a parabola and states no goodness; R^2 >= 0.9 is ours")});
   std::fprintf(stderr, "fig08: %zu states in the fit (%zu dropped); nu(0) = %.4f +- %.2g, nu'(0) = %.4g +- %.2g, "
                "nu''(0) = %.4g +- %.2g, R^2 = %.3f, min dnu/da = %.3g (paper: quadratic, increasing)\n",
                t.used, t.dropped, f.nu0, f.se_nu0, f.nu1, f.se_nu1, f.nu2, f.se_nu2, f.r_squared_nu, slope);

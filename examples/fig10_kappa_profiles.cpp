@@ -95,15 +95,18 @@ static int run(int argc, char** argv) {
 
   std::ofstream js(opt.out / "summary.json");
   polygrain::io::json_writer j(js);
-  j.begin_object().member("example",
-                          "fig10_kappa_profiles: plastic profiles kappa1, kappa2 vs theta - phi over the probed states");
+  j.begin_object().member(
+      "example", "fig10_kappa_profiles: plastic profiles kappa1, kappa2 vs theta - phi over the probed states");
   preset.write(j);
-  j.member("phi_method", "truncated-cosine least-squares fit (docs/model.md §1.12) over the full circle of probes; raw and "
-                         "interpolated argmax and the loading-branch fit of Figs. 11, 14 in kappa_rms.csv")
-      .member("two_lobes_note", "lobe_ratio = max |de^p| over dq < 0 / max over dq >= 0; ~1 at q = 0 (axial- and "
-                                "lateral-loading lobes): there the single-lobe model is an approximation and phi "
-                                "may fall on the dq < 0 lobe (phi > 180)")
-      .member("kappa_definition", "kappa = h (de^p . psi_hat, de^p . psi_hat_perp) / |dsigma| with the fit's phi, psi, h")
+  j.member("phi_method",
+           "truncated-cosine least-squares fit (docs/model.md §1.12) over the full circle of probes; raw and "
+           "interpolated argmax and the loading-branch fit of Figs. 11, 14 in kappa_rms.csv")
+      .member("two_lobes_note",
+              "lobe_ratio = max |de^p| over dq < 0 / max over dq >= 0; ~1 at q = 0 (axial- and "
+              "lateral-loading lobes): there the single-lobe model is an approximation and phi "
+              "may fall on the dq < 0 lobe (phi > 180)")
+      .member("kappa_definition",
+              "kappa = h (de^p . psi_hat, de^p . psi_hat_perp) / |dsigma| with the fit's phi, psi, h")
       .member("states_analysed", analysed)
       .member("worst_rms_kappa1_minus_cos_relaxed", worst1)
       .member("worst_rms_kappa2_relaxed", worst2);
@@ -111,7 +114,9 @@ static int run(int argc, char** argv) {
   for (auto const* s : states) {
     j.begin_object().member("name", s->name).member("q_over_p", s->point.q_over_p).member("relaxed", s->relaxed);
     j.member("analysed", s->analysed).member("probes_unconverged", s->probes_unconverged);
-    j.member("all_relaxed", s->all_relaxed).member("probes_failed", s->probes_failed).member("lobe_ratio", s->lobe_ratio);
+    j.member("all_relaxed", s->all_relaxed)
+        .member("probes_failed", s->probes_failed)
+        .member("lobe_ratio", s->lobe_ratio);
     if (s->analysed) {
       auto const& pl = s->plastic;
       j.member("phi_deg", pl.fit.phi)

@@ -206,8 +206,8 @@ static int run(int argc, char** argv) {
                          "78.9 ± 0.2"),
       comparison::within("flow.phi1", "phi'0 (deg), stress-dilatancy fit, full circle", F.ok ? F.f.phi1 : nan_, 59.1,
                          15, "59.1 ± 0.4"),
-      comparison::holds("flow.non_associated", "non-associated flow: min over q/p of phi - psi (deg), measured", min_gap,
-                        std::isfinite(min_gap) && min_gap > 5, "phi != psi for all q/p", "> 5"),
+      comparison::holds("flow.non_associated", "non-associated flow: min over q/p of phi - psi (deg), measured",
+                        min_gap, std::isfinite(min_gap) && min_gap > 5, "phi != psi for all q/p", "> 5"),
       comparison::between("flow.qp_psi90", "contractancy -> dilatancy: q/p at fitted psi = 90 deg", F.qp_psi90, 0.4,
                           0.6, "0.498 (≈ 0.5)")
           .as(row_class::derived, "flow.psi0, flow.psi1: (90 - psi0)/psi'0"),

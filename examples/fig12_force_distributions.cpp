@@ -215,7 +215,11 @@ int main(int argc, char** argv) {
   j.key("states").begin_array();
   for (auto const& pn : panels) {
     if (pn.state == nullptr) {
-      j.begin_object().member("target_q_over_p", pn.target).member("reached", false).member("note", pn.why_not).end_object();
+      j.begin_object()
+          .member("target_q_over_p", pn.target)
+          .member("reached", false)
+          .member("note", pn.why_not)
+          .end_object();
       continue;
     }
     auto const& s = *pn.state;

@@ -158,7 +158,8 @@ int main(int argc, char** argv) {
   j.begin_object().member("example", "fig13_sliding_fabric: fabric c0, c1, c2 of the sliding contacts vs q/p");
   preset.write(j);
   j.member("counting", "interior polygons (not owning contour segments), both branch vectors of each contact")
-      .member("N0_definition", "N of the q/p = 0 state at the same p (docs/model.md §1.13); c0, c1, c2 are divided by it")
+      .member("N0_definition",
+              "N of the q/p = 0 state at the same p (docs/model.md §1.13); c0, c1, c2 are divided by it")
       .member("N0", N0_main)
       .member("max_c1_low_q_over_p", max_c1_low)
       .member("slope_c0", c0_slope)

@@ -5,7 +5,8 @@
 // plastic_from_envelope over the full circle of probes, the paper's definition (Eq. yd), as in Fig. 11; the raw and
 // interpolated argmax and the loading-branch alternative (dq ≥ 0) are fitted and written beside. The fabric counts
 // interior polygons with N0 = N of the q/p = 0 state at the same p. States whose reference did not relax are
-// flagged and dropped from the fits (model.md erratum 24). The plot shows h in MPa (model.md erratum 18). Writes h_vs_ns.csv, h_fit.json, summary.json;
+// flagged and dropped from the fits (model.md erratum 24). The plot shows h in MPa (model.md erratum 18). Writes
+// h_vs_ns.csv, h_fit.json, summary.json;
 // examples/figures/fig14_plastic_modulus.gp draws it.
 #include <algorithm>
 #include <cmath>

@@ -87,7 +87,8 @@ inline elastic_state elastic_of(grid_state const& s) {
       ++e.probes_failed;
   }
   if (!s.relaxed) detail::add_note(e.note, "reference state not relaxed (not probed; dropped from the fits)");
-  if (s.relaxed && !s.all_relaxed) detail::add_note(e.note, "an intermediate relaxation of the preparation hit its cap");
+  if (s.relaxed && !s.all_relaxed)
+    detail::add_note(e.note, "an intermediate relaxation of the preparation hit its cap");
   if (e.probes_unconverged > 0)
     detail::add_note(e.note, std::to_string(e.probes_unconverged) + " probe relaxation(s) hit the cap (kept)");
   if (e.probes_failed > 0)
@@ -236,10 +237,28 @@ inline taylor_result taylor_fits_of(std::vector<elastic_state> const& states) {
 /// sample-to-sample error of a0, common to every state of one sample, so not an error bar of differences in a;
 /// E, ν, α from the least-squares fit), the least-squares values, the flags.
 inline void write_stiffness_csv(std::filesystem::path const& file, std::vector<elastic_state> const& states) {
-  polygrain::io::csv_writer c(file.string(),
-                              {"p", "q_over_p", "a", "E", "nu", "alpha", "K", "G", "N", "N0", "a_se_sampling", "E_se", "nu_se",
-                               "alpha_se", "E_ls", "nu_ls", "alpha_ls", "asymmetry_ls", "R_residual", "relaxed",
-                               "probes_converged", "in_fit"});
+  polygrain::io::csv_writer c(file.string(), {"p",
+                                              "q_over_p",
+                                              "a",
+                                              "E",
+                                              "nu",
+                                              "alpha",
+                                              "K",
+                                              "G",
+                                              "N",
+                                              "N0",
+                                              "a_se_sampling",
+                                              "E_se",
+                                              "nu_se",
+                                              "alpha_se",
+                                              "E_ls",
+                                              "nu_ls",
+                                              "alpha_ls",
+                                              "asymmetry_ls",
+                                              "R_residual",
+                                              "relaxed",
+                                              "probes_converged",
+                                              "in_fit"});
   for (auto const& s : states) {
     bool const ls = s.has_elastic;
     c.row(s.point.p, s.point.q_over_p, s.a, s.E(), s.nu(), s.alpha(), s.K(), s.G(), s.N, s.N0, s.a_se, s.E_se(),
@@ -362,11 +381,13 @@ inline stiffness_study run_stiffness_study(example_options const& opt) {
 inline void write_stiffness_summary(example_options const& opt, stiffness_study const& st, std::string const& title,
                                     std::vector<comparison> const& comparisons) {
   std::ofstream os(opt.out / "summary.json");
-  if (!os) throw polygrain::io_error("write_stiffness_summary: cannot write '" + (opt.out / "summary.json").string() + "'");
+  if (!os)
+    throw polygrain::io_error("write_stiffness_summary: cannot write '" + (opt.out / "summary.json").string() + "'");
   polygrain::io::json_writer j(os);
   j.begin_object().member("example", title);
   st.preset.write(j);
-  j.member("elastic_method", "Fourier sums of R(theta) (docs/model.md §1.11); errors from the least-squares compliance fit");
+  j.member("elastic_method",
+           "Fourier sums of R(theta) (docs/model.md §1.11); errors from the least-squares compliance fit");
   write_taylor_members(j, st.taylor);
   write_N0_members(j, st.states);
   write_states_members(j, st.states);

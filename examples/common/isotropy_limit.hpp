@@ -61,7 +61,9 @@ inline isotropy_limit isotropy_limit_of(std::vector<elastic_state> const& states
     }
     auto const* r = usable[k - 1];
     double const q0 = r->point.q_over_p, q1 = s->point.q_over_p;
-    auto const crossing = [&](double y0, double y1, double threshold) { return q0 + (threshold - y0) / (y1 - y0) * (q1 - q0); };
+    auto const crossing = [&](double y0, double y1, double threshold) {
+      return q0 + (threshold - y0) / (y1 - y0) * (q1 - q0);
+    };
     double limit = q1;
     if (!a_ok(s)) limit = std::min(limit, crossing(r->a, s->a, isotropy_limit::a_threshold));
     if (!alpha_ok(s)) {

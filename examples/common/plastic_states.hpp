@@ -29,7 +29,8 @@ namespace examples {
 struct plastic_state {
   grid_point point;
   std::string name;
-  bool relaxed = false;      ///< the reference is an equilibrium (false: flagged, dropped from every fit; model.md erratum 24)
+  bool relaxed =
+      false;  ///< the reference is an equilibrium (false: flagged, dropped from every fit; model.md erratum 24)
   bool all_relaxed = false;  ///< ... and every intermediate relaxation of its preparation converged too
   std::size_t probes = 0;    ///< probe directions in the grid (0: the grid did not probe an unrelaxed reference)
   std::size_t probes_unconverged = 0;  ///< probes with a relaxation that hit its cap (flagged, kept)

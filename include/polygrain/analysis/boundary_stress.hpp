@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // boundary_stress: the average stress inside a closed contour from the forces its segments carry (docs/model.md
-// §1.8, erratum 10): σ_ij = −(1/A) Σ_b x_i^b f_j^b, compression positive.
+// §1.8, docs/model.md erratum 10): σ_ij = −(1/A) Σ_b x_i^b f_j^b, compression positive.
 #pragma once
 
 #include <cmath>

@@ -1,10 +1,15 @@
 // SPDX-License-Identifier: MIT
 // contact_statistics: coordination number over interior bodies and the fraction of sliding contacts, from the
-// contact records and a per-body "on the contour" flag (targets §1.13).
+// contact records and a per-body "on the contour" flag (docs/model.md §1.13). Sliding is the law's flag, or a
+// Coulomb test |ft_elastic| ≥ (1 − tolerance)·μ·F_n^e at a chosen tolerance; the count runs over the interior
+// bodies, or over all bodies (flags from count_all).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "polygrain/core/error.hpp"
@@ -36,6 +41,50 @@ struct contact_statistics {
   template <class S, class Flags>
   static contact_statistics from_records(std::vector<engine::contact_record<S>> const& records,
                                          Flags const& on_contour) {
+    return count(records, on_contour, [](engine::contact_record<S> const& rec) { return rec.force.sliding; });
+  }
+
+  /// The same counts with "sliding" decided by the Coulomb test on the record's elastic parts instead of the law's
+  /// flag: |ft_elastic| ≥ (1 − tolerance)·μ·max(fn_elastic, 0). tolerance = 1e-9 is the law's own rule
+  /// (contact/cundall_strack.hpp), so it reproduces the flag of a relaxed state; larger tolerances also count the
+  /// contacts just below the cap. A zero cap counts as sliding (as the law flags it); μ = +∞ never slides.
+  /// Throws invalid_argument for μ < 0 or NaN, a tolerance outside [0, 1), a non-finite elastic force of a
+  /// counted contact, or a bad body index.
+  template <class S, class Flags>
+  static contact_statistics from_records_coulomb(std::vector<engine::contact_record<S>> const& records,
+                                                 Flags const& on_contour, S mu, S tolerance) {
+    if (!(mu >= S(0)))
+      throw invalid_argument(polygrain::detail::concat("contact_statistics: mu must be >= 0 (or +inf), got ", mu));
+    if (!(tolerance >= S(0) && tolerance < S(1)))
+      throw invalid_argument(
+          polygrain::detail::concat("contact_statistics: the Coulomb tolerance must be in [0, 1), got ", tolerance));
+    return count(records, on_contour, [&](engine::contact_record<S> const& rec) {
+      return on_coulomb_cap(rec, mu, tolerance);
+    });
+  }
+
+  /// Flags that count every body: from_records(records, count_all(n)) counts over all n bodies instead of the
+  /// interior ones (each contact then has two counted ends, so n_s = sliding contacts / contacts).
+  static std::vector<bool> count_all(std::size_t bodies) { return std::vector<bool>(bodies, false); }
+
+  /// The Coulomb test of from_records_coulomb on one record (μ and tolerance unchecked).
+  template <class S>
+  static bool on_coulomb_cap(engine::contact_record<S> const& rec, S mu, S tolerance) {
+    auto const& f = rec.force;
+    if (!std::isfinite(f.fn_elastic) || !std::isfinite(f.ft_elastic))
+      throw invalid_argument(polygrain::detail::concat("contact_statistics: contact (", contact::first_of(rec.key),
+                                                       ", ", contact::second_of(rec.key),
+                                                       ") has a non-finite elastic force: fn_elastic = ", f.fn_elastic,
+                                                       ", ft_elastic = ", f.ft_elastic));
+    if (mu == std::numeric_limits<S>::infinity()) return false;
+    S const cap = mu * std::max(f.fn_elastic, S(0));
+    return std::abs(f.ft_elastic) >= (S(1) - tolerance) * cap;
+  }
+
+ private:
+  template <class S, class Flags, class Sliding>
+  static contact_statistics count(std::vector<engine::contact_record<S>> const& records, Flags const& on_contour,
+                                  Sliding&& sliding) {
     contact_statistics r;
     for (std::size_t k = 0; k < on_contour.size(); ++k)
       if (!static_cast<bool>(on_contour[k])) ++r.counted_bodies;
@@ -46,10 +95,13 @@ struct contact_statistics {
           throw invalid_argument(polygrain::detail::concat("contact_statistics: contact (", ends[0], ", ", ends[1],
                                                            ") names body ", k, " but only ", on_contour.size(),
                                                            " bodies have a contour flag"));
-        if (static_cast<bool>(on_contour[k])) continue;
-        ++r.contact_ends;
-        if (rec.force.sliding) ++r.sliding_ends;
       }
+      int counted = 0;
+      for (auto const k : ends)
+        if (!static_cast<bool>(on_contour[k])) ++counted;
+      if (counted == 0) continue;
+      r.contact_ends += std::size_t(counted);
+      if (sliding(rec)) r.sliding_ends += std::size_t(counted);
     }
     return r;
   }

@@ -23,7 +23,8 @@ struct protocol_parameters {
   /// docs/protocol.md); 0.02 keeps a factor 2. gear5 would need ≤ 0.002 t_s (docs/integrators.md).
   S dt = S(0.02);
   S alpha4 = S(1e4);  ///< loading time of one ramp t0 = α4·t_s (the paper's value; quick presets use less)
-  /// γb·t_s (docs/model.md erratum 5: the paper's α3 = 0.001 is ambiguous; a free parameter). 1 relaxes a 10×10 sample at
+  /// γb·t_s (docs/model.md erratum 5: the paper's α3 = 0.001 is ambiguous; a free parameter). 1 relaxes a 10×10 sample
+  /// at
   /// 160 kPa to an unbalanced force of 1e-6⟨f_n⟩ within ~200 t_s of the end of the ramp (docs/protocol.md).
   S gamma_b = S(1);
   boundary::boundary_damping damping = boundary::boundary_damping::per_polygon;

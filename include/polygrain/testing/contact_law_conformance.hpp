@@ -402,8 +402,10 @@ void slide_saturates(Law const& law, scales const& sc, report& rep) {
   for (std::size_t s = 0; s < 10; ++s) back = call(law, p, {sc.area0, sc.ell, 0, vback, sc.dt}, sc.mass, h);
   double const after = std::abs(back.ft_elastic) / (sc.mu * back.fn_elastic);
   if (ok && !(after <= 0.9))
-    ok = false, why = concat("after reversing by 0.2 xi_cap, |ft_elastic| / (mu fn_elastic) = ", after,
-                             ": expected 0.8, the contact must re-stick at once (a frozen history cannot, docs/model.md erratum 14)");
+    ok = false,
+    why =
+        concat("after reversing by 0.2 xi_cap, |ft_elastic| / (mu fn_elastic) = ", after,
+               ": expected 0.8, the contact must re-stick at once (a frozen history cannot, docs/model.md erratum 14)");
   if (ok && back.sliding) ok = false, why = "after reversing by 0.2 xi_cap: sliding == true, expected re-stick";
   rep.add("slide_saturates", ok,
           ok ? concat("|ft_elastic| / (mu fn_elastic) = ", saturated, " while sliding (mu = ", sc.mu,

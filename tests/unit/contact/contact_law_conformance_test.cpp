@@ -137,7 +137,8 @@ struct creeping_spring {  // the spring relaxes a little every step: hysteresis 
 };
 
 template <class S>
-struct theta_gate_spring {  // the paper's literal Θ-gate: frozen once at the cap (slide_saturates; docs/model.md erratum 14)
+struct theta_gate_spring {  // the paper's literal Θ-gate: frozen once at the cap (slide_saturates; docs/model.md
+                            // erratum 14)
   using scalar_type = S;
   static constexpr bool has_friction = true;
   struct history_type {
