@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Fig. 9 of the paper: the elastic anisotropy α against the internal variable a = 1 − a0, over every probed state
 // of every pressure of the shared grid, with the linear Taylor fit α = α(0) + α'(0)·a (docs/model.md §2 Figs. 7–9,
-// §1.14).
-// Writes stiffness_vs_a.csv, taylor_fits.json, summary.json; examples/figures/fig09_anisotropy.gp draws it.
+// §1.14). Writes stiffness_vs_a.csv, taylor_fits.json, summary.json; examples/figures/fig09_anisotropy.gp draws it.
 #include <cmath>
 #include <cstdio>
 

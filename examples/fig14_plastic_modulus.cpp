@@ -6,8 +6,7 @@
 // interpolated argmax and the loading-branch alternative (dq ≥ 0) are fitted and written beside. The fabric counts
 // interior polygons with N0 = N of the q/p = 0 state at the same p. States whose reference did not relax are
 // flagged and dropped from the fits (model.md erratum 24). The plot shows h in MPa (model.md erratum 18). Writes
-// h_vs_ns.csv, h_fit.json, summary.json;
-// examples/figures/fig14_plastic_modulus.gp draws it.
+// h_vs_ns.csv, h_fit.json, summary.json; examples/figures/fig14_plastic_modulus.gp draws it.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: MIT
 // rate_check: the paper's quasi-static criterion (docs/model.md §1.7, §3 last row, §5.1) as a tool. For a list of
-// loading
-// times α4 it prepares the same sample at (p, q) recording the axial-loading stress–strain curve, probes the state
-// (Bardet) for E, ν, α, φ, ψ, h, and reports how much each changes against 2·α4 and the cheapest α4 under 5 %.
+// loading times α4 it prepares the same sample at (p, q) recording the axial-loading stress–strain curve, probes the
+// state (Bardet) for E, ν, α, φ, ψ, h, and reports how much each changes against 2·α4 and the cheapest α4 under 5 %.
 // Writes rate_check.csv, rate_changes.csv, rate_curves.csv, rate_probes.csv and summary.json into --out.
 // Extra options (before the common ones are parsed): --qp X (q/p of the state, default 0.25) and
 // --alpha4 a,b,c (increasing loading times; default by fidelity).

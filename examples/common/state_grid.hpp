@@ -250,8 +250,7 @@ inline std::vector<grid_state> load_or_run_grid(lab_preset const& preset, std::v
   std::vector<job> jobs;
   auto const thetas = protocol::probe_directions<double>(preset.directions);
   // A state whose preparation did not relax is not probed (docs/model.md §4 and errata 24: near failure the reference
-  // is
-  // not an equilibrium, and a probe from it measures the collapse); it gets an empty probes.csv.
+  // is not an equilibrium, and a probe from it measures the collapse); it gets an empty probes.csv.
   for (std::size_t k = 0; k < points.size(); ++k) {
     if (!points[k].probed || fs::exists(cache / points[k].name() / "probes.csv")) continue;
     if (!detail::load_state(cache / points[k].name(), {points[k].p, points[k].q_over_p, false}).relaxed) {

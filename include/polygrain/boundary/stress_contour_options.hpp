@@ -9,8 +9,7 @@
 namespace polygrain::boundary {
 
 /// Where the boundary damping −m_i γb v_i of Eq. (fbound) acts. The paper writes it per segment (docs/model.md erratum
-/// 26);
-/// the default applies it once per boundary polygon, at its centroid, so that a polygon owning three contour
+/// 26); the default applies it once per boundary polygon, at its centroid, so that a polygon owning three contour
 /// pieces is not damped three times as hard. Both give the same relaxed states; only transients differ.
 enum class boundary_damping : std::uint8_t {
   per_polygon,  ///< once per polygon owning contour segments, at the centroid (no torque) — the default

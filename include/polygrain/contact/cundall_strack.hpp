@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: MIT
 // cundall_strack<S>: the tangential spring of Cundall & Strack with the return-mapping Coulomb cap (docs/model.md
-// §1.4, docs/model.md errata 13–14), a contact-law part; optionally the paper's literal Θ-gate reading
-// (friction_reading).
-// Its history is the scalar elastic displacement Δx_t along t̂.
+// §1.4, errata 13–14), a contact-law part; optionally the paper's literal Θ-gate reading (friction_reading). Its
+// history is the scalar elastic displacement Δx_t along t̂.
 #pragma once
 
 #include <algorithm>
@@ -46,14 +45,13 @@ namespace polygrain::contact {
 /// force never exceeds μF_n^e (|f_t^e| ≤ μf_n^e is the paper's own bound). Θ(0) = 0: a contact exactly on the
 /// cap is held (the "sliding condition ... when |f_t^e| = μ f_n^e"). While the contact sticks (kt|Δx_t| stays
 /// below the cap) both readings are the same arithmetic, bit for bit; they differ only after the cap is reached.
-/// Consequence (docs/model.md erratum 14): a contact that reached the cap keeps pushing in the old direction when its
-/// slip
-/// reverses and never re-sticks at constant F_n^e. The conformance kit's slide_saturates check rejects it.
+/// Consequence (docs/model.md erratum 14): a contact that reached the cap keeps pushing in the old direction when
+/// its slip reverses and never re-sticks at constant F_n^e. The conformance kit's slide_saturates check rejects it.
 ///
 /// Both readings: the sliding flag is "clamped or |kt·Δx_t| ≥ (1 − ε_s)·μ·F_n^e" after the update (a held
 /// contact is on the cap, so it slides).
-/// The cap uses the magnitude F_n^e ≥ 0 (docs/model.md erratum 13; a negative F_n^e, from a cohesive normal part, caps
-/// at 0).
+/// The cap uses the magnitude F_n^e ≥ 0 (docs/model.md erratum 13; a negative F_n^e, from a cohesive normal part,
+/// caps at 0).
 /// ε_s = 1e-9 (docs/model.md §1.4), raised to 8 ulps for float, where 1 − 1e-9 rounds to 1.
 ///
 /// μ = +∞ is the no-slip mode of Calvetti et al. (docs/model.md §1.10): the cap is skipped (no ∞·0 = NaN when

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
-// overlap_area_normal<S>: the paper's elastic normal force F_n^e = kn·A/L_c (Tillemans & Herrmann;
-// docs/model.md §1.4), a contact-law part. A is the overlap area, L_c the length of the contact line, guarded from
-// below.
+// overlap_area_normal<S>: the paper's elastic normal force F_n^e = kn·A/L_c (Tillemans & Herrmann; docs/model.md
+// §1.4), a contact-law part. A is the overlap area, L_c the length of the contact line, guarded from below.
 #pragma once
 
 #include <algorithm>

@@ -12,8 +12,7 @@ namespace polygrain::contact {
 
 /// Defaults are the paper's: kn = 160 MPa, ζ = kt/kn = 0.33 (kt = 52.8 MPa), μ = 0.25, α1 = t_n/t_s = 0.1 and
 /// α2 = t_t/t_s = 0.5 (the paper's "α2 = 0.1 and α2 = 0.5", docs/model.md erratum 2), and the default material ρ = 2650
-/// kg/m³,
-/// ℓ = 1 mm (docs/model.md §4). t_s = √(ρℓ²/kn) (errata 3: the paper's √(kn/ρℓ²) has units 1/s; no 2π).
+/// kg/m³, ℓ = 1 mm (docs/model.md §4). t_s = √(ρℓ²/kn) (errata 3: the paper's √(kn/ρℓ²) has units 1/s; no 2π).
 template <class S = double>
 struct paper_law_parameters {
   S kn = S(160e6);                  ///< normal stiffness, Pa
@@ -25,8 +24,7 @@ struct paper_law_parameters {
   S ell = S(1e-3);                  ///< lattice length ℓ, m
   S min_length_fraction = S(1e-9);  ///< guard L_c ≥ fraction·ℓ (docs/model.md §1.3)
   /// The reading of Eq. (friction): the return mapping (default, docs/model.md erratum 14) or the literal Θ-gate, for
-  /// checks
-  /// (contact/cundall_strack.hpp).
+  /// checks (contact/cundall_strack.hpp).
   friction_reading friction = friction_reading::return_mapping;
 
   /// t_s = √(ρℓ²/kn): the inverse angular frequency of a mean polygon (mass ρℓ²) on a contact kn.

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 // voronoi_tessellation(nx, ny, ℓ, seed): the polygons of the paper (docs/model.md §1.2): one seed drawn uniformly in
-// each
-// cell of an nx × ny square lattice of spacing ℓ, and the Voronoi tessellation of the seeds on the periodic
+// each cell of an nx × ny square lattice of spacing ℓ, and the Voronoi tessellation of the seeds on the periodic
 // rectangle nx·ℓ × ny·ℓ. Reproducible: the same arguments give bitwise the same cells on every platform
 // that follows IEEE arithmetic without contracting multiply-adds.
 #pragma once

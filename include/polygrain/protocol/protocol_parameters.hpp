@@ -24,8 +24,7 @@ struct protocol_parameters {
   S dt = S(0.02);
   S alpha4 = S(1e4);  ///< loading time of one ramp t0 = α4·t_s (the paper's value; quick presets use less)
   /// γb·t_s (docs/model.md erratum 5: the paper's α3 = 0.001 is ambiguous; a free parameter). 1 relaxes a 10×10 sample
-  /// at
-  /// 160 kPa to an unbalanced force of 1e-6⟨f_n⟩ within ~200 t_s of the end of the ramp (docs/protocol.md).
+  /// at 160 kPa to an unbalanced force of 1e-6⟨f_n⟩ within ~200 t_s of the end of the ramp (docs/protocol.md).
   S gamma_b = S(1);
   boundary::boundary_damping damping = boundary::boundary_damping::per_polygon;
   ramp_shape shape = ramp_shape::linear;
