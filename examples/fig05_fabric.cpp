@@ -187,7 +187,7 @@ int main(int argc, char** argv) {
                         a2_sigma_top > 2, "a2 needed for an accurate fit", "> 2 standard errors")
           .as(row_class::project_rule, "2 SE is our criterion for 'needed'"),
       comparison::between("fabric.a_paper_window", "a = 1 - a0, max |a| over 0 < q/p < 0.4 (the paper's window)",
-                          max_a_below, 0, examples::isotropy_limit::a_threshold, "a0 ~ 1")
+                          max_a_below, 0, examples::isotropy_a_threshold, "a0 ~ 1")
           .as(row_class::diagnostic, "the window is the paper's isotropy limit; isotropy.limit is the comparison"),
   };
 

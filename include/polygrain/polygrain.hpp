@@ -54,6 +54,7 @@
 #include "polygrain/analysis/fabric.hpp"
 #include "polygrain/analysis/force_statistics.hpp"
 #include "polygrain/analysis/least_squares.hpp"
+#include "polygrain/analysis/isotropy_limit.hpp"
 #include "polygrain/analysis/plastic_response.hpp"
 #include "polygrain/analysis/probe_response.hpp"
 #include "polygrain/analysis/strain_gauge.hpp"
