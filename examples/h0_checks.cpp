@@ -53,8 +53,10 @@ constexpr double not_a_number = std::numeric_limits<double>::quiet_NaN();
 std::vector<double> const magnitudes_full{250, 500, 1e3, 2e3, 4e3}, magnitudes_smoke{250, 1e3, 4e3};
 std::vector<double> const sweep_thetas_full{0, 90, 270}, sweep_thetas_smoke{90};
 constexpr double tolerances[] = {1e-9, 1e-3, 1e-2};  // Coulomb tolerances of the sliding count
-constexpr double n0_ours = 0.071;                    // our n0 (docs/reproduction.md), the slope used below
-constexpr double h0_ours = 3.6e9;                    // our h0 (Pa), docs/reproduction.md
+// The slope that turns a change of n_s into a factor on h0: our n0 of the quick Fig. 14 fit with the loading-branch
+// h (0.071; the full-circle fit gives 0.082, docs/reproduction.md). An input of this diagnostic, written to the
+// summary as n0_used; the paper's 0.066 would change the factors by < 8 % in the exponent.
+constexpr double n0_ours = 0.071;
 constexpr double h0_paper = 80e9;                    // the paper's h0 (Pa)
 
 char const* name_of(friction_reading r) { return r == friction_reading::theta_gate ? "theta_gate" : "return_mapping"; }
@@ -275,7 +277,6 @@ void write_outputs(examples::example_options const& opt, examples::lab_preset co
       .member("wall_s", wall)
       .member("threads", opt.threads)
       .member("n0_used", n0_ours)
-      .member("h0_ours_Pa", h0_ours)
       .member("h0_paper_Pa", h0_paper);
   j.key("runs").begin_array();
   for (auto const& s : runs) {
