@@ -137,22 +137,24 @@ int main(int argc, char** argv) {
   // The paper's numbers of Fig. 3 belong to an equilibrium: if the reference did not relax, there is no number.
   using examples::comparison;
   using examples::row_class;
-  auto const needs_equilibrium = [&](comparison c) {
-    return report.relaxation.converged ? c : std::move(c).unreached("the (200, 120) kPa reference did not relax");
-  };
+  bool const relaxed = report.relaxation.converged;
+  std::string const why = "the (200, 120) kPa reference did not relax";
   examples::write_comparisons(
       j,
-      {needs_equilibrium(comparison::within("fig03.phi", "yield direction phi (deg), truncated-cosine fit, full circle",
-                                            plastic.fit.phi, 87.2, 8)),
-       needs_equilibrium(comparison::within("fig03.psi", "flow direction psi (deg), truncated-cosine fit, full circle",
-                                            plastic.fit.psi, 76.7, 10)),
-       needs_equilibrium(comparison::holds("fig03.reversal_plasticity",
-                                           "reversal plasticity: max |de_e(Bardet) - de_ns(Calvetti)| / |de_ns|",
-                                           worst_reversal, worst_reversal < 0.01, "< 1 %", "< 0.01")),
-       needs_equilibrium(comparison::holds("fig03.non_associated", "non-associated flow: phi - psi (deg)",
-                                           plastic.fit.phi - plastic.fit.psi, plastic.fit.phi - plastic.fit.psi > 5,
-                                           "phi != psi", "> 5")
-                             .as(row_class::derived, "fig03.phi - fig03.psi"))},
+      {comparison::within("fig03.phi", "yield direction phi (deg), truncated-cosine fit, full circle", plastic.fit.phi,
+                          87.2, 8)
+           .needs_state(relaxed, why),
+       comparison::within("fig03.psi", "flow direction psi (deg), truncated-cosine fit, full circle", plastic.fit.psi,
+                          76.7, 10)
+           .needs_state(relaxed, why),
+       comparison::holds("fig03.reversal_plasticity",
+                         "reversal plasticity: max |de_e(Bardet) - de_ns(Calvetti)| / |de_ns|", worst_reversal,
+                         worst_reversal < 0.01, "< 1 %", "< 0.01")
+           .needs_state(relaxed, why),
+       comparison::holds("fig03.non_associated", "non-associated flow: phi - psi (deg)",
+                         plastic.fit.phi - plastic.fit.psi, plastic.fit.phi - plastic.fit.psi > 5, "phi != psi", "> 5")
+           .as(row_class::derived, "fig03.phi - fig03.psi")
+           .needs_state(relaxed, why)},
       opt.out);
   j.end_object();
   js << '\n';

@@ -182,12 +182,11 @@ int main(int argc, char** argv) {
   using examples::comparison;
   using examples::row_class;
   std::string const high_text = "a1 at q/p = 0.7 (rose elongated along x1: contacts perpendicular to the load lost)";
-  comparison at_high = comparison::holds("fabric.a1_qp070", high_text, fh.a1, fh.a1 > 0, "a1 > 0", "> 0");
   std::vector<comparison> comparisons = {
       comparison::between("fabric.N0", "initial coordination N0 (interior polygons, q/p = 0)", N0, 5.9, 6.1, "6.0"),
       comparison::holds("fabric.a1_qp0", "a1 at q/p = 0 (isotropic rose)", f0.a1, a1_zero, "a1 = 0", "|a1| <= 2 SE")
           .as(row_class::project_rule, "2 SE is our criterion for a1 = 0"),
-      reached ? at_high : std::move(at_high).unreached(why_not),
+      comparison::holds("fabric.a1_qp070", high_text, fh.a1, fh.a1 > 0, "a1 > 0", "> 0").needs_state(reached, why_not),
   };
   if (!reached)
     comparisons.push_back(comparison::holds("fabric.a1_replacement",

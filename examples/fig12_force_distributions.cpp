@@ -165,7 +165,6 @@ int main(int argc, char** argv) {
   auto const& hi = panels[2];
   using examples::comparison;
   using examples::row_class;
-  auto const needs = [](panel const& pn, comparison c) { return pn.reached ? c : std::move(c).unreached(pn.why_not); };
   double const m_hi = hi.reached ? hi.fab.sliding_mean_folded_deg : nan;
   double const m_lo = lo.reached ? lo.fab.sliding_mean_folded_deg : nan;
   std::vector<double> ns;  // n_s of the reached panels, in q/p order
@@ -178,22 +177,24 @@ int main(int argc, char** argv) {
   bool increasing = ns.size() >= 2;
   for (std::size_t k = 1; k < ns.size(); ++k) increasing = increasing && ns[k - 1] < ns[k];
   std::vector<comparison> comparisons = {
-      needs(hi, comparison::within("forces.sliding_orientation_qp065",
-                                   "mean folded orientation of sliding branch vectors at q/p = 0.65 (deg from x1)",
-                                   m_hi, 38, 5)),
-      needs(lo, comparison::holds("forces.sliding_perpendicular_qp010",
-                                  "sliding branch vectors perpendicular to the load at q/p = 0.1: folded mean (deg)",
-                                  m_lo, m_lo > 45, "perpendicular to load", "> 45")),
-      needs(hi, comparison::within("forces.crude_psi_qp065",
-                                   "crude flow direction psi = atan2(1 + tan(90 - m), 1 - tan(90 - m)) at q/p = 0.65 "
-                                   "(deg)",
-                                   hi.reached ? hi.crude_psi : nan, 97, 8)
-                    .as(row_class::derived, "forces.sliding_orientation_qp065 through the paper's formula")),
+      comparison::within("forces.sliding_orientation_qp065",
+                         "mean folded orientation of sliding branch vectors at q/p = 0.65 (deg from x1)", m_hi, 38, 5)
+          .needs_state(hi.reached, hi.why_not),
+      comparison::holds("forces.sliding_perpendicular_qp010",
+                        "sliding branch vectors perpendicular to the load at q/p = 0.1: folded mean (deg)", m_lo,
+                        m_lo > 45, "perpendicular to load", "> 45")
+          .needs_state(lo.reached, lo.why_not),
+      comparison::within("forces.crude_psi_qp065",
+                         "crude flow direction psi = atan2(1 + tan(90 - m), 1 - tan(90 - m)) at q/p = 0.65 "
+                         "(deg)",
+                         hi.reached ? hi.crude_psi : nan, 97, 8)
+          .as(row_class::derived, "forces.sliding_orientation_qp065 through the paper's formula")
+          .needs_state(hi.reached, hi.why_not),
       comparison::holds("forces.ns_grows", "n_s grows with q/p over the reached states (q/p = " + ns_at + ")",
                         ns.empty() ? nan : ns.back(), increasing, "n_s grows with q/p", "strictly increasing")
           .as(row_class::alternative, "beside sliding.count_grows (fig13): the fraction N_s/N instead of the count"),
   };
-  if (ns.size() < 2) comparisons.back() = std::move(comparisons.back()).unreached("fewer than 2 states reached");
+  comparisons.back() = std::move(comparisons.back()).needs_state(ns.size() >= 2, "fewer than 2 states reached");
 
   bool finite = std::isfinite(N0);
   for (auto const& pn : panels)

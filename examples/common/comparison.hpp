@@ -96,11 +96,14 @@ struct comparison {
     basis = std::move(why);
     return std::move(*this);
   }
-  /// The same row, but the state it needs was not reached: no number of ours, verdict NOT REACHED.
-  comparison unreached(std::string why) && {
-    ours = std::numeric_limits<double>::quiet_NaN();
-    result = verdict::not_reached;
-    basis = basis.empty() ? std::move(why) : basis + "; " + why;
+  /// The row needs a state that must be an equilibrium: unchanged if `reached`, else no number of ours and the
+  /// verdict NOT REACHED, with `why` in the basis.
+  comparison needs_state(bool reached, std::string why) && {
+    if (!reached) {
+      ours = std::numeric_limits<double>::quiet_NaN();
+      result = verdict::not_reached;
+      basis = basis.empty() ? std::move(why) : basis + "; " + why;
+    }
     return std::move(*this);
   }
 
