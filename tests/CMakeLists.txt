@@ -12,6 +12,19 @@ polygrain_set_warnings(polygrain_tests)
 target_compile_options(polygrain_tests PRIVATE -ffp-contract=off)
 catch_discover_tests(polygrain_tests)
 
+# The extremes suite (tests/extremes/<topic>_test.cpp): runs at the edge of stability, in float, at tiny and
+# large pressures, far from the origin. Each case asserts the physical answer or the named error. Its own
+# executable and the ctest label "extremes": `ctest -L extremes` runs just it (about a minute in all).
+file(GLOB_RECURSE polygrain_extremes_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/extremes/*_test.cpp)
+if(polygrain_extremes_sources)
+  add_executable(polygrain_extremes ${polygrain_extremes_sources})
+  target_include_directories(polygrain_extremes PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(polygrain_extremes PRIVATE polygrain::polygrain Catch2::Catch2WithMain)
+  polygrain_set_warnings(polygrain_extremes)
+  target_compile_options(polygrain_extremes PRIVATE -ffp-contract=off)
+  catch_discover_tests(polygrain_extremes TEST_PREFIX "extremes." PROPERTIES LABELS extremes)
+endif()
+
 # The Boost.Geometry oracle needs BOOST_GEOMETRY_NO_ROBUSTNESS, which changes Boost's inline templates: it gets
 # its own executable so that the macro cannot mix with other translation units (an ODR violation).
 add_subdirectory(unit/geometry/oracle)
