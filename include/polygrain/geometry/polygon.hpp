@@ -4,9 +4,11 @@
 // user input is checked; everything downstream may assume a clean convex CCW shape.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <iterator>
+#include <limits>
 #include <type_traits>
 
 #include "polygrain/core/error.hpp"
@@ -24,8 +26,19 @@ namespace polygrain::geometry {
 /// - a vertex closer than merge_tolerance·D to the line through its neighbours is dropped (collinear);
 /// - an area below (merge_tolerance·D)·D after cleaning is "zero area".
 /// 1e-10 is ~10⁶ ulps of double at unit scale: far above the round-off of any vertex computation, far below
-/// the shortest genuine Voronoi edge of a 40×40 tessellation (~1e-6 ℓ over 10 seeds).
+/// the shortest genuine Voronoi edge of a 40×40 tessellation (~1e-6 ℓ over 10 seeds). This is the value for
+/// double; the scalar type's own value is merge_tolerance_for<S>() (below).
 inline constexpr double merge_tolerance = 1e-10;
+
+/// The cleaning tolerance of polygon<S>, relative to D: max(merge_tolerance, 256 ε_S). It must stay above the
+/// round-off of the vertices (a few ε·D for computed coordinates, relative to the first vertex), or two copies
+/// of one vertex survive as a zero-length edge whose turn has a random sign. double: 1e-10 (256 ε = 5.7e-14,
+/// below it); float: 256 ε = 3.05e-5 (1e-10 would be 1e-3 ulps, meaningless). A float sliver thinner than
+/// ~3e-5 of its length is therefore rejected as collinear rather than accepted with a random outline.
+template <class S>
+constexpr S merge_tolerance_for() noexcept {
+  return std::max(S(merge_tolerance), S(256) * std::numeric_limits<S>::epsilon());
+}
 
 template <class S = double>
 class polygon {
@@ -113,7 +126,7 @@ void polygon<S>::build(point_type const* world, std::size_t n) {
     hi = hi.cwiseMax(v);
   }
   S const diag = (hi - lo).norm();
-  S const tol = S(merge_tolerance) * diag;
+  S const tol = merge_tolerance_for<S>() * diag;
   if (!(diag > 0)) throw invalid_polygon(concat("polygon: all ", n, " vertices coincide; expected a positive area"));
 
   // Merge duplicates and drop collinear vertices until nothing changes (a removal can expose another).
@@ -137,7 +150,7 @@ void polygon<S>::build(point_type const* world, std::size_t n) {
     }
   }
   if (p.size() < 3)
-    throw invalid_polygon(concat("polygon: the ", n, " vertices are collinear or coincide (within ", merge_tolerance,
+    throw invalid_polygon(concat("polygon: the ", n, " vertices are collinear or coincide (within ", merge_tolerance_for<S>(),
                                  " of the size); expected a positive area"));
 
   auto const moments0 = detail::compute_area_moments(p.data(), p.size(), false);
@@ -159,6 +172,8 @@ void polygon<S>::build(point_type const* world, std::size_t n) {
     turning += std::atan2(turn, e0.dot(e1));
   }
   S const two_pi = S(6.283185307179586476925286766559);
+  // A dimensionless test, not a length tolerance: a convex outline winds exactly once (2π); the alternatives
+  // are whole multiples of 2π away, and the sum of n atan2 carries only ~n ulps of round-off in any precision.
   if (std::abs(turning - two_pi) > S(1e-3))
     throw invalid_polygon(concat("polygon: the outline winds ", turning / two_pi,
                                  " times around its interior (self-intersecting); expected a convex outline "

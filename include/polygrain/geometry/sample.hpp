@@ -70,7 +70,9 @@ sample<S> build_sample(tessellation<S> const& t, sample_options const& options =
                                   " and ", t.cells.size(), " cells"));
   std::size_t const count = t.cells.size();
   S const width = t.width(), height = t.height();
-  S const tol = detail::voronoi_tolerance(t.ell);
+  // The "strictly inside the rectangle" test compares world coordinates up to max(width, height), whose
+  // round-off scales with that extent, not with ℓ: 64 ulps of the larger of the two.
+  S const tol = detail::voronoi_tolerance(std::max(t.ell, std::max(width, height)));
 
   sample<S> out;
   out.width = width;

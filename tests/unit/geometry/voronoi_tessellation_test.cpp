@@ -313,6 +313,70 @@ TEST_CASE("voronoi_tessellation: bad input is rejected with a message naming it"
   REQUIRE_THROWS_WITH(voronoi_tessellation(5, 5, std::numeric_limits<double>::quiet_NaN(), 1), Contains("ell = nan"));
   REQUIRE_THROWS_WITH(voronoi_tessellation(5, 5, std::numeric_limits<double>::infinity(), 1), Contains("ell = inf"));
   REQUIRE_THROWS_WITH(voronoi_tessellation(5, 5, std::numeric_limits<double>::max(), 1), Contains("finite"));
-  REQUIRE_NOTHROW(voronoi_tessellation(3, 3, 1e-6, 1));
-  REQUIRE_NOTHROW(voronoi_tessellation(3, 3, 1e6, 1));
+  // Extreme but valid ℓ: accepted, and the result is checked in "a tessellation at ℓ = 1e-6 or 1e6 ..." below.
+  CHECK(voronoi_tessellation(3, 3, 1e-6, 1).size() == 9);
+  CHECK(voronoi_tessellation(3, 3, 1e6, 1).size() == 9);
+}
+
+namespace {
+/// The checks of a tessellation at lattice spacing ell, in the scalar type S: the cells tile the rectangle (their
+/// areas sum to nx·ny·ℓ², so the mean area is ℓ²), each is strictly convex and counter-clockwise, and it is the
+/// ℓ = 1 tessellation of the same seed scaled by ℓ. Areas are summed in long double relative to each cell's first
+/// vertex, so the only error measured is the tessellation's own. Tolerances: 2048 ε relative for the areas
+/// (each vertex is a few ε·nx·ℓ off in world coordinates, the area of a cell ≈ ℓ²), 256 ε of nx·ℓ for the
+/// vertex positions against the scaled unit tessellation.
+template <class S>
+void check_scaled_tessellation(int nx, int ny, S ell, std::uint64_t seed) {
+  auto const t = voronoi_tessellation<S>(nx, ny, ell, seed);
+  auto const unit = voronoi_tessellation<S>(nx, ny, S(1), seed);
+  long double const eps = std::numeric_limits<S>::epsilon();
+  REQUIRE(t.size() == std::size_t(nx * ny));
+  REQUIRE(unit.size() == t.size());
+  long double total = 0;
+  double worst_vertex = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    auto const& c = t.cells[k];
+    CAPTURE(k);
+    std::size_t const m = c.vertices.size();
+    REQUIRE(m >= 3);
+    long double area = 0;
+    long double const x0 = c.vertices[0].x(), y0 = c.vertices[0].y();
+    bool convex = true;
+    for (std::size_t e = 0; e < m; ++e) {
+      auto const& p = c.vertices[e];
+      auto const& q = c.vertices[(e + 1) % m];
+      auto const& r = c.vertices[(e + 2) % m];
+      area += ((long double)p.x() - x0) * ((long double)q.y() - y0) - ((long double)q.x() - x0) * ((long double)p.y() - y0);
+      long double const turn = ((long double)q.x() - p.x()) * ((long double)r.y() - q.y()) -
+                               ((long double)q.y() - p.y()) * ((long double)r.x() - q.x());
+      convex = convex && turn > 0;
+    }
+    area /= 2;
+    CHECK(convex);
+    CHECK(area > 0);
+    total += area;
+    CHECK_NOTHROW(polygon<S>(c.vertices));  // polygon<S> accepts it as convex and non-degenerate
+    // Same combinatorics as the unit tessellation, vertices scaled by ℓ.
+    REQUIRE(unit.cells[k].vertices.size() == m);
+    for (std::size_t e = 0; e < m; ++e) {
+      double const d = double(std::hypot((long double)c.vertices[e].x() - (long double)ell * unit.cells[k].vertices[e].x(),
+                                         (long double)c.vertices[e].y() - (long double)ell * unit.cells[k].vertices[e].y()));
+      worst_vertex = std::max(worst_vertex, d);
+      CHECK(c.edges[e].neighbour == unit.cells[k].edges[e].neighbour);
+    }
+  }
+  long double const expected = (long double)nx * ny * (long double)ell * ell;
+  CHECK(double(std::abs(total - expected) / expected) <= double(2048 * eps));
+  CHECK(double(std::abs(total / (nx * ny) - (long double)ell * ell) / ((long double)ell * ell)) <= double(2048 * eps));
+  CHECK(worst_vertex <= double(256 * eps) * nx * double(ell));
+}
+}  // namespace
+
+TEST_CASE("voronoi_tessellation: a tessellation at ℓ = 1e-6 or 1e6 tiles its rectangle with mean area ℓ², convex cells",
+          "[geometry][voronoi]") {
+  double const ell = GENERATE(1e-6, 1e6);
+  int const n = GENERATE(3, 8);
+  CAPTURE(ell, n);
+  SECTION("double") { check_scaled_tessellation<double>(n, n + 1, ell, 7); }
+  SECTION("float") { check_scaled_tessellation<float>(n, n + 1, float(ell), 7); }
 }

@@ -69,6 +69,82 @@ double crossing_distance(overlap<S> const& f, overlap<double> const& g) {
   return best;
 }
 
+/// The contact line of docs/model.md §1.3, computed independently of the library (no assign_contact_line, no
+/// ordering along ∂(a ∩ b)): every edge of a against every edge of b by a plain parametric segment–segment
+/// intersection in long double, the crossings ordered along ∂a (edge index, then parameter), each piece of ∂a
+/// from an entry into b to the next exit is a chord, and C = Σ chords flipped onto the longest.
+struct reference_line {
+  bool degenerate = false;      // a crossing within 1e-9 of a vertex, or parallel overlapping edges: not compared
+  std::size_t crossings = 0;
+  vec2<long double> line = vec2<long double>::Zero();
+};
+
+template <class Cell>
+reference_line independent_contact_line(Cell const& a, Cell const& b) {
+  using lp = vec2<long double>;
+  struct hit {
+    std::size_t edge;
+    long double t;
+    bool entry;
+    lp p;
+  };
+  std::vector<hit> hits;
+  reference_line r;
+  std::size_t const na = a.size(), nb = b.size();
+  auto at = [](Cell const& c, std::size_t k) { return lp((long double)c[k].x(), (long double)c[k].y()); };
+  auto cross2 = [](lp const& u, lp const& v) { return u.x() * v.y() - u.y() * v.x(); };
+  for (std::size_t i = 0; i < na; ++i) {
+    lp const a0 = at(a, i), da = at(a, (i + 1) % na) - a0;
+    for (std::size_t j = 0; j < nb; ++j) {
+      lp const b0 = at(b, j), db = at(b, (j + 1) % nb) - b0;
+      long double const denom = cross2(da, db);
+      if (denom == 0) {
+        if (cross2(b0 - a0, da) == 0) r.degenerate = true;  // collinear edges
+        continue;
+      }
+      long double const t = cross2(b0 - a0, db) / denom, u = cross2(b0 - a0, da) / denom;
+      if (t < 0 || t > 1 || u < 0 || u > 1) continue;
+      long double const margin = 1e-9L;
+      if (t < margin || t > 1 - margin || u < margin || u > 1 - margin) r.degenerate = true;
+      hits.push_back({i, t, denom < 0, lp(a0 + t * da)});  // a's edge heads into b iff cross(db, da) > 0
+    }
+  }
+  std::sort(hits.begin(), hits.end(),
+            [](hit const& l, hit const& h) { return l.edge < h.edge || (l.edge == h.edge && l.t < h.t); });
+  r.crossings = hits.size();
+  if (hits.empty() || hits.size() % 2 != 0) return r;
+  std::size_t first = 0;
+  while (first < hits.size() && !hits[first].entry) ++first;
+  std::vector<lp> chords;
+  for (std::size_t k = 0; k + 1 < hits.size(); k += 2) {
+    hit const& in = hits[(first + k) % hits.size()];
+    hit const& out = hits[(first + k + 1) % hits.size()];
+    if (!in.entry || out.entry) {
+      r.degenerate = true;  // entries and exits do not alternate along ∂a: a touching configuration
+      return r;
+    }
+    chords.push_back(out.p - in.p);
+  }
+  std::size_t ref = 0;
+  for (std::size_t k = 1; k < chords.size(); ++k)
+    if (chords[k].squaredNorm() > chords[ref].squaredNorm()) ref = k;
+  for (auto const& c : chords) r.line += c.dot(chords[ref]) >= 0 ? c : lp(-c);
+  return r;
+}
+
+/// Distance between a library contact line and the reference, up to the arbitrary overall sign (the contact law
+/// orients n̂ itself), relative to the reference length. For a floored line only the direction is compared.
+template <class S>
+double line_error(overlap<S> const& o, reference_line const& r) {
+  vec2<long double> const f(o.contact_line.x(), o.contact_line.y());
+  long double const len = r.line.norm();
+  if (o.line_kind == contact_line_kind::floored) {
+    long double const fl = f.norm();
+    return double(std::abs(f.x() * r.line.y() - f.y() * r.line.x()) / (fl * len));
+  }
+  return double(std::min((f - r.line).norm(), (f + r.line).norm()) / len);
+}
+
 double cell_area(cell const& c) { return polygrain_test::detail::signed_area(c); }
 
 struct worst_error {
@@ -135,7 +211,8 @@ TEST_CASE("convex_overlap: convex_clipper agrees with the Boost.Geometry referen
   polygrain_test::random_source rng(0x5eed'0002);
   for (int k = 0; k < 20000; ++k) pairs.push_back(polygrain_test::crossed_pair(rng));
 
-  worst_error area, centroid, points, line;
+  worst_error area, centroid, points, line, independent_line;
+  std::size_t reference_checked = 0, reference_skipped = 0, reference_mismatch = 0;
   std::size_t count_mismatch = 0, presence_mismatch = 0, kind_mismatch = 0, first_bad = pairs.size();
   std::size_t crossings_hist[4] = {0, 0, 0, 0};  // 0, 2, 4, ≥ 6 crossings
   for (std::size_t k = 0; k < pairs.size(); ++k) {
@@ -160,12 +237,25 @@ TEST_CASE("convex_overlap: convex_clipper agrees with the Boost.Geometry referen
     crossings_hist[std::min<std::size_t>(g->crossing_count() / 2, 3)]++;
     points.update(dp / size, k);
     line.update((f->contact_line - g->contact_line).norm() / g->contact_length(), k);
+    // Both strategies against the independent chord sum (assign_contact_line is shared, so the comparison above
+    // cannot see an error in it).
+    reference_line const ref = independent_contact_line(a, b);
+    if (ref.degenerate) {
+      ++reference_skipped;
+    } else if (ref.crossings != g->crossing_count() || (ref.crossings == 0) != (f->line_kind == contact_line_kind::principal_axis)) {
+      ++reference_mismatch, first_bad = std::min(first_bad, k);
+    } else if (ref.crossings > 0) {
+      independent_line.update(std::max(line_error(*f, ref), line_error(*g, ref)), k);
+      ++reference_checked;
+    }
     if (f->line_kind != g->line_kind) ++kind_mismatch, first_bad = std::min(first_bad, k);
   }
 
   WARN("convex_clipper vs Boost.Geometry over "
        << pairs.size() << " pairs: worst relative area error " << area.value << ", centroid " << centroid.value
        << " (of the cell size), crossings " << points.value << ", contact line " << line.value
+       << " (against each other), " << independent_line.value << " (against the independent chord sum, "
+       << reference_checked << " pairs checked, " << reference_skipped << " near-degenerate skipped)"
        << "; pairs with 2/4/>=6 crossings: " << crossings_hist[1] << "/" << crossings_hist[2] << "/"
        << crossings_hist[3]);
   {
@@ -175,6 +265,7 @@ TEST_CASE("convex_overlap: convex_clipper agrees with the Boost.Geometry referen
     CHECK(presence_mismatch == 0);
     CHECK(count_mismatch == 0);
     CHECK(kind_mismatch == 0);
+    CHECK(reference_mismatch == 0);
   }
   INFO("worst area pair:\n" << describe(pairs[area.index].a, pairs[area.index].b));
   INFO("worst centroid pair:\n" << describe(pairs[centroid.index].a, pairs[centroid.index].b));
@@ -183,6 +274,10 @@ TEST_CASE("convex_overlap: convex_clipper agrees with the Boost.Geometry referen
   CHECK(centroid.value <= 1e-10);
   CHECK(points.value <= 1e-10);
   CHECK(line.value <= 1e-9);
+  INFO("worst pair against the independent contact line:\n"
+       << describe(pairs[independent_line.index].a, pairs[independent_line.index].b));
+  CHECK(independent_line.value <= 1e-9);
+  CHECK(reference_checked >= pairs.size() * 99 / 100);
   // The population must keep exercising multiple crossings, or the ordering checks above mean little.
   CHECK(crossings_hist[2] >= 10000);
 }
@@ -208,7 +303,7 @@ TEST_CASE("convex_overlap: convex_clipper in float agrees with the double refere
   // overlap, so a 0.5 % overlap is only ~eps_f·200 accurate in relative terms.
   auto const pairs = polygrain_test::random_pairs(0x5eed'0003, 10000);
   double const eps = std::numeric_limits<float>::epsilon();
-  double worst_area = 0, worst_centroid = 0, worst_line = 0;
+  double worst_area = 0, worst_centroid = 0, worst_line = 0, worst_independent = 0;
   std::size_t count_mismatch = 0, first_bad = pairs.size();
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     auto const af = polygrain_test::cast_cell<float>(pairs[k].a), bf = polygrain_test::cast_cell<float>(pairs[k].b);
@@ -228,11 +323,17 @@ TEST_CASE("convex_overlap: convex_clipper in float agrees with the double refere
       continue;
     }
     worst_line = std::max(worst_line, (f->contact_line.cast<double>() - g->contact_line).norm() / size);
+    reference_line const ref = independent_contact_line(a2, b2);
+    if (!ref.degenerate && ref.crossings == f->crossing_count() && f->line_kind == contact_line_kind::chords) {
+      vec2<long double> const fl(f->contact_line.x(), f->contact_line.y());
+      worst_independent =
+          std::max(worst_independent, double(std::min((fl - ref.line).norm(), (fl + ref.line).norm())) / size);
+    }
   }
   WARN("float convex_clipper vs double Boost.Geometry over "
        << pairs.size() << " pairs, in units of float eps: "
        << "area " << worst_area / eps << " (of the cell area), centroid " << worst_centroid / eps << ", contact line "
-       << worst_line / eps << " (of the cell size)");
+       << worst_line / eps << " (of the cell size), against the independent chord sum " << worst_independent / eps);
   INFO("first crossing-count mismatch (#"
        << first_bad << "):\n"
        << (first_bad < pairs.size() ? describe(pairs[first_bad].a, pairs[first_bad].b) : std::string("none")));
@@ -240,4 +341,5 @@ TEST_CASE("convex_overlap: convex_clipper in float agrees with the double refere
   CHECK(worst_area <= 8 * eps);
   CHECK(worst_centroid <= 64 * eps);
   CHECK(worst_line <= 64 * eps);
+  CHECK(worst_independent <= 64 * eps);
 }
