@@ -24,3 +24,11 @@ add_executable(polygrain_bench_simulation simulation_bench.cpp)
 target_link_libraries(polygrain_bench_simulation PRIVATE polygrain::polygrain)
 polygrain_set_warnings(polygrain_bench_simulation)
 target_compile_options(polygrain_bench_simulation PRIVATE "$<$<NOT:$<CONFIG:Release>>:-O3;-DNDEBUG>")
+
+# The time-step advisor against measured stability limits, 7 packings × 3 integrators (docs/integrators.md).
+# ~6 min; --quick (10×10 only, 4 bisections) ~2 min.
+add_executable(polygrain_bench_time_step_margins time_step_margins.cpp)
+target_include_directories(polygrain_bench_time_step_margins PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..) # tests/support
+target_link_libraries(polygrain_bench_time_step_margins PRIVATE polygrain::polygrain)
+polygrain_set_warnings(polygrain_bench_time_step_margins)
+target_compile_options(polygrain_bench_time_step_margins PRIVATE "$<$<NOT:$<CONFIG:Release>>:-O3;-DNDEBUG>")

@@ -26,6 +26,7 @@
 #include "polygrain/core/body_store.hpp"
 #include "polygrain/core/error.hpp"
 #include "polygrain/detail/format.hpp"
+#include "polygrain/engine/blow_up_guard.hpp"
 #include "polygrain/engine/contact_record.hpp"
 #include "polygrain/engine/detail/binary_io.hpp"
 #include "polygrain/engine/detail/boundary_hooks.hpp"
@@ -96,11 +97,15 @@ class simulation {
   void step(S dt) {
     check_time_step(dt);
     if (!m_initialized) initialize(dt);
+    m_guard.begin_step();
+    if (m_guard.enabled()) m_inverse_kt = inverse_kt_of(m_law);
     m_integrator.predict(m_bodies, m_aux, dt);
     if constexpr (detail::has_begin_step<Boundary, simulation>::value) m_boundary.begin_step(*this);
     compute_forces(dt);
+    if (m_guard.enabled()) book_power();
     m_integrator.correct(m_bodies, m_aux, dt);
     check_finite();
+    if (m_guard.enabled()) check_blow_up(dt);
     ++m_steps;
     m_time += dt;
   }
@@ -154,10 +159,21 @@ class simulation {
     m_dt_limit = dt_max;
     m_dt_mode = mode;
   }
-  /// The time-step advisor for this scene and integrator (engine/time_step_advisor.hpp).
+  /// The time-step advisor for this scene and integrator (engine/time_step_advisor.hpp): estimated from the
+  /// contacts of the current state, with their real lever arms; when there is none yet, from the bounding
+  /// radii and `coordination` contacts per body (conservative). A snapshot: advise again when the packing
+  /// changes (compression adds contacts).
   time_step_advice<S> advise_time_step(contact_rates<S> const& rates, S coordination = S(6)) const {
-    return engine::advise_time_step<Integrator>(m_bodies, m_radius, rates, coordination);
+    auto const levers = contact_levers();
+    if (levers.empty()) return engine::advise_time_step<Integrator>(m_bodies, m_radius, rates, coordination);
+    return engine::advise_time_step<Integrator>(m_bodies, levers, rates);
   }
+
+  /// The blow-up guard (engine/blow_up_guard.hpp, docs/engine.md): on by default; step() throws
+  /// numerical_error when a body moves too far in a step, an overlap gets too deep or energy is created.
+  /// Set options.enabled = false to switch it off, or raise one threshold to relax it.
+  void set_blow_up_guard(blow_up_guard_options<S> const& options) { m_guard.set_options(options); }
+  blow_up_guard<S> const& guard() const noexcept { return m_guard; }
 
   /// Uniform body-force field g (acceleration, m/s²), off by default.
   void set_gravity(point_type const& g) {
@@ -279,6 +295,7 @@ class simulation {
     m_initialized = initialized;
     m_gravity = has_gravity ? std::optional<point_type>(gravity) : std::nullopt;
     m_contacts.clear();
+    m_guard.restart();
     invalidate_broad_phase();
     update_world_vertices();
   }
@@ -288,6 +305,20 @@ class simulation {
   struct has_invalidate : std::false_type {};
   template <class T>
   struct has_invalidate<T, std::void_t<decltype(std::declval<T&>().invalidate())>> : std::true_type {};
+
+  template <class T, class = void>
+  struct has_rates : std::false_type {};
+  template <class T>
+  struct has_rates<T, std::void_t<decltype(rates_of(std::declval<T const&>()))>> : std::true_type {};
+
+  static S inverse_kt_of(Law const& law) {
+    if constexpr (has_rates<Law>::value) {
+      S const kt = rates_of(law).kt;
+      return kt > 0 ? 1 / kt : S(0);
+    } else {
+      return S(0);
+    }
+  }
 
   static constexpr char checkpoint_magic[8] = {'P', 'G', 'R', 'N', 'C', 'K', 'P', 'T'};
 
@@ -392,6 +423,14 @@ class simulation {
       S const inv = m_bodies.inv_mass[i] + m_bodies.inv_mass[j];
       k.m_eff = inv > 0 ? 1 / inv : S(0);
       r.force = m_law(g, k, m_table.history(c), dt);
+      if (m_guard.enabled()) {
+        // Elastic energy: ½ fn_e·(A/L_c), exact for a normal force linear in the mean depth (the paper's law),
+        // plus ft_e²/(2 kt) where the law's kt is known (rates_of); docs/engine.md.
+        S const depth = g.length > 0 ? g.area / g.length : S(0);
+        S const elastic = S(0.5) * std::max(r.force.fn_elastic, S(0)) * depth +
+                          S(0.5) * r.force.ft_elastic * r.force.ft_elastic * m_inverse_kt;
+        m_guard.contact(depth, std::min(m_radius[i], m_radius[j]), elastic, r.force.fn, r.force.ft, k.vn, k.vt, i, j);
+      }
       point_type const F = -r.force.fn * g.normal - r.force.ft * g.tangent;
       m_bodies.f[i] += F;
       m_bodies.tau[i] += cross(g.branch_i, F);
@@ -403,6 +442,60 @@ class simulation {
   void apply_body_forces() {
     if (!m_gravity) return;
     for (std::size_t i = 0; i < m_bodies.size(); ++i) m_bodies.f[i] += m_bodies.mass[i] * *m_gravity;
+  }
+
+  // The contacts of the current state for the advisor: the narrow phase on copies of the caches, so that
+  // contacts() and the broad phase's state are left as they are.
+  std::vector<contact_lever<S>> contact_levers() const {
+    std::vector<point_type> world(m_world.size());
+    for (std::size_t i = 0; i < m_bodies.size(); ++i)
+      m_shapes[m_bodies.shape[i]].to_world(m_bodies.x[i], m_bodies.theta[i], world.begin() + m_offset[i]);
+    BroadPhase broad = m_broad_phase;
+    std::vector<contact::pair_key> candidates;
+    broad.find_pairs(m_bodies.x, m_radius, candidates);
+    std::vector<contact_lever<S>> levers;
+    Overlap overlap = m_overlap;
+    for (auto const key : candidates) {
+      std::uint32_t const i = contact::first_of(key), j = contact::second_of(key);
+      auto const ov = overlap(world.data() + m_offset[i], std::size_t(m_offset[i + 1] - m_offset[i]),
+                              world.data() + m_offset[j], std::size_t(m_offset[j + 1] - m_offset[j]));
+      if (!ov || !(ov->contact_length() > 0)) continue;
+      point_type const n = point_type(ov->contact_line.y(), -ov->contact_line.x()) / ov->contact_length();
+      levers.push_back({i, j, n, ov->centroid - m_bodies.x[i], ov->centroid - m_bodies.x[j]});
+    }
+    return levers;
+  }
+
+  // The power of every force on the free degrees of freedom, at the velocities the forces were evaluated with.
+  void book_power() {
+    S p = 0;
+    for (std::size_t i = 0; i < m_bodies.size(); ++i) {
+      if (m_bodies.inv_mass[i] > 0) p += m_bodies.f[i].dot(m_bodies.v[i]);
+      if (m_bodies.inv_inertia[i] > 0) p += m_bodies.tau[i] * m_bodies.omega[i];
+    }
+    m_guard.power(p);
+  }
+
+  void check_blow_up(S dt) {
+    for (std::size_t i = 0; i < m_bodies.size(); ++i) {
+      bool const moves = m_bodies.inv_mass[i] > 0, turns = m_bodies.inv_inertia[i] > 0;
+      if (!moves && !turns) continue;
+      S const v2 = moves ? m_bodies.v[i].squaredNorm() : S(0), w = turns ? m_bodies.omega[i] : S(0);
+      S const kinetic = S(0.5) * (m_bodies.mass[i] * v2 + m_bodies.inertia[i] * w * w);
+      S const r = m_radius[i];
+      m_guard.body(std::uint32_t(i), kinetic, (std::sqrt(v2) + std::abs(w) * r) * dt / r);
+    }
+    auto const what = m_guard.end_step(dt);
+    if (what.empty()) return;
+    std::string limit;
+    if constexpr (has_rates<Law>::value)
+      limit = polygrain::detail::concat("; the advisor's limit is ", advise_time_step(rates_of(m_law)).dt_critical);
+    else if (m_dt_limit < std::numeric_limits<S>::infinity())
+      limit = polygrain::detail::concat("; the time-step limit set is ", m_dt_limit);
+    throw numerical_error(polygrain::detail::concat(
+        "simulation::step: blow-up at step ", m_steps + 1, " (t = ", m_time + dt, ", dt = ", dt, limit, "): ", what,
+        ". The time step is probably beyond the stability limit (engine::advise_time_step); "
+        "set_blow_up_guard() relaxes or switches off the guard"));
   }
 
   void check_finite() const {
@@ -420,6 +513,8 @@ class simulation {
   Boundary m_boundary;
   BroadPhase m_broad_phase;
   Overlap m_overlap;
+  blow_up_guard<S> m_guard;
+  S m_inverse_kt = 0;  // 1/kt of the law for the guard's elastic energy, read each step (law() may change it)
 
   std::vector<typename Integrator::per_body_type> m_aux;
   std::vector<S> m_radius;

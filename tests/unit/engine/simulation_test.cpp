@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "catch.hpp"
+#include "support/busy_packing.hpp"
 #include "support/two_squares.hpp"
 #include "polygrain/contact/frictionless_law.hpp"
 #include "polygrain/contact/paper_law.hpp"
@@ -36,29 +37,8 @@ namespace {
 // conservative estimate is 0.0008).
 constexpr double dt_packing = 0.0015;
 
-// A 10 × 10 Voronoi sample, slightly shrunk towards its centre so that it starts compressed, with random
-// velocities: a busy, seeded scene of 100 polygons.
-template <class S>
-engine::scene<S> busy_packing(std::uint64_t seed) {
-  auto const t = geometry::voronoi_tessellation<S>(10, 10, S(1), seed);
-  auto const smp = geometry::build_sample(t);
-  auto sc = engine::make_scene(smp.polygons, S(1));
-  std::mt19937_64 rng(seed);
-  auto u = [&] { return S(double(rng() >> 11) * 0x1.0p-53); };
-  vec2<S> const centre(5, 5);
-  for (std::size_t i = 0; i < sc.bodies.size(); ++i) {
-    sc.bodies.x[i] = centre + S(0.995) * (sc.bodies.x[i] - centre);
-    sc.bodies.v[i] = vec2<S>(u() - S(0.5), u() - S(0.5)) * S(0.05);
-    sc.bodies.omega[i] = (u() - S(0.5)) * S(0.05);
-  }
-  return sc;
-}
-
-template <class S>
-contact::paper_law<S> unit_paper_law() {
-  // kn = 1, mean polygon mass 1: t_s = 1. α1 = 0.1, α2 = 0.5 as in the paper, μ = 0.25.
-  return contact::make_paper_law<S>(S(1), S(0.33), S(0.25), S(10), S(2), S(1e-9));
-}
+using polygrain_test::busy_packing;
+using polygrain_test::unit_paper_law;
 
 template <class S>
 using paper_sim = polygrain::simulation<contact::paper_law<S>, integrate::gear5<S>>;
@@ -121,9 +101,11 @@ TEST_CASE("engine: a free packing conserves momentum and angular momentum", "[en
   CHECK(max_contacts > 150);  // the sample is really in contact
   CHECK((momentum(sim) - p0).norm() < 1e-14);
   // Gear's predictor–corrector does not conserve x × v exactly (x and v get different corrector weights):
-  // measured 1e-4 of L here. Velocity Verlet does, to round-off: contact forces are equal, opposite and act
-  // at the same point x_c, so the torques cancel about any origin.
-  CHECK(std::abs(angular_momentum(sim) - l0) < 1e-3 * std::abs(l0));
+  // measured |ΔL|/|L| = 4.4e-9 here; the bound leaves a margin of ~20. Velocity Verlet does, to round-off:
+  // contact forces are equal, opposite and act at the same point x_c, so the torques cancel about any origin.
+  double const drift = std::abs(angular_momentum(sim) - l0) / std::abs(l0);
+  CAPTURE(drift);
+  CHECK(drift < 1e-7);
   polygrain::simulation<contact::paper_law<double>, integrate::velocity_verlet<double>> verlet(
       busy_packing<double>(7), unit_paper_law<double>());
   for (int k = 0; k < 400; ++k) verlet.step(dt_packing);
@@ -230,23 +212,64 @@ TEST_CASE("engine: invalid time steps and blow-ups are reported", "[engine]") {
   REQUIRE_THROWS_WITH(sim.step(0.0), Contains("dt must be finite and > 0, got 0"));
   REQUIRE_THROWS_WITH(sim.step(std::nan("")), Contains("dt must be finite"));
   REQUIRE_THROWS_WITH(sim.step(-1.0), Contains("got -1"));
-  // The advisor: gear5 with the paper's damping is damping-bound, far below the paper's 0.01 t_s: at most the
-  // translational estimate 0.163/36 = 0.0045, less where rotation binds (0.0008 here, conservative: the
-  // measured limit of such packings is 0.003).
+  // The advisor, from the contact network: gear5 with the paper's damping is damping-bound, the fastest mode is
+  // a light polygon's rotation against its contacts (measured here: γ_max = 38/t_s, dt_critical = 0.163/38).
   auto const advice = sim.advise_time_step(engine::rates_of(sim.law()));
   INFO(advice.summary());
+  CHECK(advice.from_contacts);
   CHECK(advice.damping_bound);
-  CHECK(advice.dt_critical <= 0.163 / 36);
-  CHECK(advice.dt_critical > 0.0005);
+  CHECK(advice.dt_critical == Approx(0.163 / advice.gamma_max));
+  CHECK(advice.gamma_max > 30);
+  CHECK(advice.gamma_max < 50);
+  CHECK(sim.contacts().empty());  // the advisor leaves the engine's caches alone
   sim.set_time_step_limit(advice.dt_critical);
-  REQUIRE_THROWS_WITH(sim.step(0.01), Contains("dt = 0.01 exceeds the stability limit 0.000"));
-  sim.step(advice.dt_critical);
-  // A non-finite state (here injected; in practice a diverging run) stops the step with the body and the step
-  // named, instead of propagating NaNs. (An unstable gear5 packing at dt = 0.1 mostly flies apart instead.)
+  REQUIRE_THROWS_WITH(sim.step(0.01), Contains("dt = 0.01 exceeds the stability limit 0.004"));
+  sim.step(advice.dt_critical / 2);
+  // Real blow-ups, stopped by the guard with the step, the time, dt and the advisor's limit (for the network
+  // at the failing step) named, long before any NaN: at the paper's dt = 0.01 t_s a body moves 0.17 of its size in one step at step 29; at 0.0051
+  // (above this packing's measured limit, 0.0035) an overlap reaches a quarter of the smaller body at step 146.
   paper_sim<double> wild(busy_packing<double>(2), unit_paper_law<double>());
-  wild.run(dt_packing, 3);
-  wild.bodies().v[17].x() = std::nan("");
-  REQUIRE_THROWS_WITH(wild.step(dt_packing), Contains("body 17 reached a non-finite state at step 4"));
+  REQUIRE_THROWS_WITH(wild.run(0.01, 1000),
+                      Contains("blow-up at step 29") && Contains("dt = 0.01") && Contains("advisor's limit is 0.00") &&
+                          Contains("of its bounding radius in one step"));
+  paper_sim<double> edge(busy_packing<double>(2), unit_paper_law<double>());
+  REQUIRE_THROWS_WITH(edge.run(0.0051, 4000), Contains("blow-up at step 146") && Contains("overlap of bodies"));
+  // Only the energy criterion on: energy created without work input, within the first window.
+  paper_sim<double> energy(busy_packing<double>(2), unit_paper_law<double>());
+  engine::blow_up_guard_options<double> only_energy;
+  only_energy.max_step_fraction = only_energy.max_depth_fraction = INFINITY;
+  energy.set_blow_up_guard(only_energy);
+  REQUIRE_THROWS_WITH(energy.run(0.0051, 4000), Contains("mechanical energy grew"));
+  // Switched off, the same run goes on silently (what the guard is for).
+  paper_sim<double> off(busy_packing<double>(2), unit_paper_law<double>());
+  engine::blow_up_guard_options<double> none;
+  none.enabled = false;
+  off.set_blow_up_guard(none);
+  REQUIRE_NOTHROW(off.run(0.0051, 400));
+  engine::blow_up_guard_options<double> bad;
+  bad.max_energy_gain = -1;
+  REQUIRE_THROWS_WITH(off.set_blow_up_guard(bad), Contains("max_energy_gain = -1"));
+  // A non-finite state (injected: the guard would stop a real divergence first) names the body and the step.
+  paper_sim<double> nan(busy_packing<double>(2), unit_paper_law<double>());
+  nan.run(dt_packing, 3);
+  nan.bodies().v[17].x() = std::nan("");
+  REQUIRE_THROWS_WITH(nan.step(dt_packing), Contains("body 17 reached a non-finite state at step 4"));
+}
+
+TEST_CASE("engine: the blow-up guard stays quiet on stable runs and books dissipation", "[engine]") {
+  // Seeds 1–5 at dt_packing for 10 t_s: every energy window must show loss (the dampers and friction take),
+  // measured worst window gain −0.003 (a loss of 0.3 % of the window's energy); nothing trips.
+  for (std::uint64_t seed : {1, 3, 5}) {
+    paper_sim<double> sim(busy_packing<double>(seed), unit_paper_law<double>());
+    double worst = -INFINITY;
+    auto const window = sim.guard().options().window;
+    for (std::uint64_t k = 1; k <= 6000; ++k) {
+      sim.step(dt_packing);
+      if (k % window == 0) worst = std::max(worst, sim.guard().last_energy_gain());
+    }
+    CAPTURE(seed, worst);
+    CHECK(worst < 0);
+  }
 }
 
 TEST_CASE("engine: float, double and long double runs agree within their precision", "[engine]") {
