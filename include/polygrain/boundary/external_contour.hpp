@@ -18,12 +18,19 @@
 namespace polygrain::boundary {
 
 /// Matching tolerance of compute_external_contour(), relative to the length scale ℓ = sqrt(Σ A_i / N) (the mean
-/// polygon size; for a Voronoi sample the lattice spacing). Two piece endpoints closer than contour_tolerance·ℓ
-/// are the same point; two edges whose ends both lie within contour_tolerance·ℓ of each other's line are
-/// collinear; exposed pieces shorter than contour_tolerance·ℓ are dropped. 1e-9 is ~10⁶ ulps at unit scale: far
-/// above the round-off of coincident Voronoi edges (~1e-15 ℓ) and of edge-edge crossings, far below any genuine
-/// contour feature (the shortest Voronoi edge of a 40×40 tessellation is ~1e-6 ℓ).
+/// polygon size; for a Voronoi sample the lattice spacing). Two piece endpoints closer than the tolerance are the
+/// same point; two edges whose ends both lie within it of each other's line are collinear; exposed pieces shorter
+/// than it are dropped. 1e-9 ℓ is ~10⁶ ulps of double at unit scale: far above the round-off of coincident Voronoi
+/// edges (~1e-15 ℓ) and of edge-edge crossings, far below any genuine contour feature (the shortest Voronoi edge of
+/// a 40×40 tessellation is ~1e-6 ℓ). The tolerance actually used is never below contour_round_off ulps of the
+/// coordinates (contour_tolerances()): in float, or far from the origin, 1e-9 ℓ is below the round-off itself.
 inline constexpr double contour_tolerance = 1e-9;
+
+/// The floor of the matching tolerance in units of ε·X, ε = std::numeric_limits<S>::epsilon() and X the largest
+/// |coordinate| of a vertex: two computations of one crossing from nearly parallel edges disagree by a few hundred
+/// ε·X (measured in float on 10×10 samples: with a floor of 16 ε·X chains broke at crossings; 256 keeps them).
+/// In double at |x| ≲ 10⁵ ℓ the floor is below 1e-9 ℓ and changes nothing.
+inline constexpr double contour_round_off = 256;
 
 /// Membrane width of compute_external_contour(), relative to ℓ: two facing edges (opposite orientations, nearly
 /// parallel) whose ends all lie within contour_membrane_width·ℓ of each other's line count as one shared edge,
@@ -32,20 +39,41 @@ inline constexpr double contour_tolerance = 1e-9;
 /// union, and a line of such cracks splits the sample into islands, the largest of which was then loaded as if it
 /// were the sample. docs/model.md §1.5 names "membrane" bridging as the alternative reading. Measured on 10×10 samples
 /// compressed to 160 kPa, seeds 1–6: 1e-5 ℓ (with bridging 1e-4 ℓ) keeps one contour for all; 1e-4 and 1e-3
-/// break chains for some seeds (short edges near a junction hidden; docs/protocol.md).
+/// break chains for some seeds (short edges near a junction hidden; docs/protocol.md). Never below 4× the matching
+/// tolerance (contour_tolerances()).
 inline constexpr double contour_membrane_width = 1e-5;
 /// ... and whose directions differ by less than asin(contour_membrane_parallel) (0.57°): a short edge that merely
 /// passes near a neighbour's edge line is not a shared edge.
 inline constexpr double contour_membrane_parallel = 1e-2;
 
 /// Gap bridging of compute_external_contour(), relative to ℓ like contour_tolerance. When no piece starts within
-/// contour_tolerance·ℓ of a piece's end, the nearest start within contour_bridge_tolerance·ℓ continues the loop
+/// the matching tolerance of a piece's end, the nearest start within the bridging tolerance continues the loop
 /// and the gap is counted in external_contour::bridged_gaps. Why: two polygons that shared an edge and have since
 /// turned by a tiny relative angle δ meet at a crossing whose two computations (i's edge leaving j, j's edge
 /// leaving i) disagree by ~ε|x|/δ; with δ ~ 1e-7 that is ~1e-9 ℓ, the size of contour_tolerance, right where a
 /// compressed zero-void packing starts; and a piece hidden by the membrane leaves a gap up to its length. A bridged
-/// gap changes the enclosed area and the net load by ~gap/perimeter (≤ 1e-5 relative at 10×10).
+/// gap changes the enclosed area and the net load by ~gap/perimeter (≤ 1e-5 relative at 10×10). Never below 4× the
+/// membrane width (contour_tolerances()).
 inline constexpr double contour_bridge_tolerance = 1e-4;
+
+/// The three lengths compute_external_contour() works with, for vertices of scalar type S whose coordinates reach
+/// X = max |x|, |y| on polygons of mean size ℓ: each the ℓ-relative value above, raised where the scalar type
+/// cannot resolve it: match = max(contour_tolerance·ℓ, contour_round_off·ε·X), membrane = max(
+/// contour_membrane_width·ℓ, 4·match), bridge = max(contour_bridge_tolerance·ℓ, 4·membrane). In double near the
+/// origin these are the ℓ-relative values exactly; in float at X = 10 ℓ: 3.1e-4 ℓ, 1.2e-3 ℓ, 4.9e-3 ℓ.
+template <class S>
+struct contour_lengths {
+  S match{}, membrane{}, bridge{};
+};
+template <class S>
+contour_lengths<S> contour_tolerances(S ell, S coordinate_magnitude) {
+  S const eps = std::numeric_limits<S>::epsilon();
+  contour_lengths<S> t;
+  t.match = std::max(S(contour_tolerance) * ell, S(contour_round_off) * eps * coordinate_magnitude);
+  t.membrane = std::max(S(contour_membrane_width) * ell, 4 * t.match);
+  t.bridge = std::max(S(contour_bridge_tolerance) * ell, 4 * t.membrane);
+  return t;
+}
 
 /// The external contour of a set of polygons. segments are in traversal order: segments[k].to == segments[k+1].from
 /// (within the tolerance), the last ends where the first starts, and the enclosed area is positive (CCW).
@@ -66,6 +94,9 @@ struct external_contour {
   std::size_t bridged_gaps{};       ///< joints of the kept loop closed within contour_bridge_tolerance only
   std::size_t open_chains{};        ///< chains of pieces that could not be closed (slivers, ill-conditioned
                                     ///< crossings inside the sample), dropped; see compute_external_contour
+  S length_scale{};                 ///< ℓ = sqrt(Σ A_i / N) of the bodies (the tolerances' unit)
+  S coordinate_magnitude{};         ///< X = the largest |coordinate| of a vertex (the round-off's unit, ε·X)
+  contour_lengths<S> tolerances{};  ///< the matching, membrane and bridging lengths used (contour_tolerances)
   bool topology_changed{};          ///< the set of (owner, edge) differs from the `previous` contour's
   std::size_t topology_changes{};   ///< previous->topology_changes + topology_changed (a counter to log)
 
@@ -127,7 +158,7 @@ external_contour<S> compute_external_contour(VertexFn&& vertices, std::size_t co
   // Flat copy of the vertices (the callable may return by value).
   std::vector<point> flat;
   std::vector<std::size_t> first(count + 1, 0);
-  S total_area = 0;
+  S total_area = 0, magnitude = 0;
   for (std::size_t i = 0; i < count; ++i) {
     first[i] = flat.size();
     for (auto const& v : vertices(i)) {
@@ -135,6 +166,7 @@ external_contour<S> compute_external_contour(VertexFn&& vertices, std::size_t co
         throw invalid_argument(concat("compute_external_contour: body ", i, " has a non-finite vertex (", v.x(), ", ",
                                       v.y(), "); expected finite coordinates"));
       flat.push_back(point(v.x(), v.y()));
+      magnitude = std::max({magnitude, S(std::abs(v.x())), S(std::abs(v.y()))});
     }
     std::size_t const n = flat.size() - first[i];
     if (n < 3)
@@ -154,9 +186,9 @@ external_contour<S> compute_external_contour(VertexFn&& vertices, std::size_t co
   for (std::size_t i = 0; i < count; ++i)
     for (std::size_t k = first[i]; k < first[i + 1]; ++k)
       edge_length[k] = point(flat[k + 1 < first[i + 1] ? k + 1 : first[i]] - flat[k]).norm();
-  S const tol = S(contour_tolerance) * std::sqrt(total_area / S(count));
-  S const bridge_tol = S(contour_bridge_tolerance) * std::sqrt(total_area / S(count));
-  S const membrane = S(contour_membrane_width) * std::sqrt(total_area / S(count));
+  S const ell = std::sqrt(total_area / S(count));
+  contour_lengths<S> const lengths = contour_tolerances(ell, magnitude);
+  S const tol = lengths.match, bridge_tol = lengths.bridge, membrane = lengths.membrane;
 
   if (exposable != nullptr && exposable->size() != count)
     throw invalid_argument(concat("compute_external_contour: exposable has ", exposable->size(),
@@ -267,6 +299,9 @@ external_contour<S> compute_external_contour(VertexFn&& vertices, std::size_t co
   };
 
   external_contour<S> out;
+  out.length_scale = ell;
+  out.coordinate_magnitude = magnitude;
+  out.tolerances = lengths;
   std::string broken_chain;  // the first chain that could not be closed, for the error message
   S best_abs = -1;
   std::vector<segment> loop;

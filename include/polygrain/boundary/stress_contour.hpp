@@ -7,17 +7,39 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
 #include "polygrain/boundary/external_contour.hpp"
 #include "polygrain/boundary/stress_contour_options.hpp"
+#include "polygrain/boundary/stress_resolution.hpp"
 #include "polygrain/contact/contact_table.hpp"
 #include "polygrain/core/error.hpp"
 #include "polygrain/core/vec2.hpp"
 #include "polygrain/detail/format.hpp"
 
 namespace polygrain::boundary {
+
+namespace detail {
+// The normal stiffness of a contact law, when it exposes one: paper_law-like composites (part<0>().kn()) or a
+// law with kn() itself; 0 otherwise.
+template <class L, class = void>
+struct has_kn : std::false_type {};
+template <class L>
+struct has_kn<L, std::void_t<decltype(std::declval<L const&>().kn())>> : std::true_type {};
+template <class L, class = void>
+struct has_part0_kn : std::false_type {};
+template <class L>
+struct has_part0_kn<L, std::void_t<decltype(std::declval<L const&>().template part<0>().kn())>> : std::true_type {};
+template <class S, class L>
+S normal_stiffness_of(L const& law) {
+  if constexpr (has_kn<L>::value) return S(law.kn());
+  else if constexpr (has_part0_kn<L>::value) return S(law.template part<0>().kn());
+  else return S(0);
+}
+}  // namespace detail
 
 /// The forces the boundary applied in the last step, as the measurements of §1.8 need them: the pressure force
 /// of every segment at its midpoint, the damping forces at their points of application, the segment vectors
@@ -61,6 +83,11 @@ class stress_contour {
           polygrain::detail::concat("stress_contour: gamma_b must be finite and >= 0, got ", options.gamma_b));
     if (options.refresh_interval == 0)
       throw invalid_argument("stress_contour: refresh_interval must be >= 1 step (docs/model.md §1.5: at most 10)");
+    if (!(options.kn >= 0) || !std::isfinite(options.kn) || !(options.design_stress >= 0) ||
+        !std::isfinite(options.design_stress) || !(options.max_stress_error > 0))
+      throw invalid_argument(polygrain::detail::concat(
+          "stress_contour: expected finite kn >= 0, finite design_stress >= 0 and max_stress_error > 0, got kn = ",
+          options.kn, ", design_stress = ", options.design_stress, ", max_stress_error = ", options.max_stress_error));
   }
 
   /// The principal stresses applied from the next step on, Pa (force per unit length in 2D), compression
@@ -97,7 +124,23 @@ class stress_contour {
   std::size_t recomputations() const noexcept { return m_recomputations; }
   /// Recomputations whose area jumped by more than options().max_area_jump and were not applied.
   std::size_t rejected_recomputations() const noexcept { return m_rejected; }
+  /// Rejected recomputations that came back the same options().confirmations times in a row and were applied.
+  std::size_t confirmed_jumps() const noexcept { return m_confirmed; }
   std::size_t topology_changes() const noexcept { return m_contour.topology_changes; }
+
+  /// The numerical resolution, known after the first step: kn (options().kn or the law's; 0 if neither), the mean
+  /// polygon size ℓ and the largest |coordinate| X of the last recomputation ...
+  S kn() const noexcept { return m_kn; }
+  S length_scale() const noexcept { return m_contour.length_scale; }
+  S coordinate_magnitude() const noexcept { return m_contour.coordinate_magnitude; }
+  /// ... and the relative error to expect of the stress held now, stress_error_bound(p/kn, ℓ, X) with
+  /// p = (|σ1| + |σ3|)/2 (boundary/stress_resolution.hpp): +∞ at zero stress, NaN before the first step or when
+  /// kn is unknown.
+  S stress_error() const noexcept {
+    if (!(m_kn > 0) || !(m_contour.length_scale > 0)) return std::numeric_limits<S>::quiet_NaN();
+    return stress_error_bound(S((std::abs(m_sigma1) + std::abs(m_sigma3)) / 2 / m_kn), m_contour.length_scale,
+                              m_contour.coordinate_magnitude);
+  }
   std::vector<topology_event> const& topology_log() const noexcept { return m_log; }
 
   /// The engine's hook: recompute the contour if due, then add the pressure and damping forces and torques.
@@ -147,20 +190,36 @@ class stress_contour {
         if (m_on_contour[i] || m_on_contour[j]) m_exposable[i] = m_exposable[j] = true;
     }
     external_contour<S> next = compute_external_contour<S>(vertices, n, m_pairs, previous, local ? &m_exposable : nullptr);
+    if (m_recomputations == 0) check_resolution(sim, next);
     // A recomputation that changes the enclosed area by more than max_area_jump since the last step is a contour
     // that lost its way (a chain closed through a sliver pore instead of around the sample), not a deformation:
-    // keep applying the previous segments (they move with their owners) and try again in the next step.
+    // keep applying the previous segments (they move with their owners) and try again in the next step. A lost
+    // way is transient; a result that comes back the same `confirmations` times in a row is a lasting change of the
+    // union (a corner polygon that came loose, now an island, or touched again) and is applied. Without that, a
+    // quiescent sample with one loose polygon was reported as "cracked or fallen apart" (docs/protocol.md).
     if (local && m_load.area > 0 && std::abs(next.area - m_load.area) > m_options.max_area_jump * m_load.area) {
       ++m_rejected;
-      if (++m_consecutive_rejections > m_options.max_rejections)
-        throw numerical_error(polygrain::detail::concat(
-            "stress_contour: ", m_consecutive_rejections, " consecutive recomputations of the external contour up to "
-            "step ", sim.step_count() + 1, " (t = ", sim.time(), ") enclose ", next.area, " instead of ~", m_load.area,
-            " (", next.loop_count, " loops, ", next.open_chains, " open chains); the sample has cracked or fallen apart"));
-      m_steps_since = m_options.refresh_interval;  // retry in the next step
-      return;
+      ++m_consecutive_rejections;
+      auto key = detail::contour_key(next);
+      bool const same = m_candidate_repeats > 0 && key == m_candidate_key &&
+                        std::abs(next.area - m_candidate_area) <= S(0.01) * m_options.max_area_jump * m_load.area;
+      m_candidate_repeats = same ? m_candidate_repeats + 1 : 1;
+      m_candidate_key = std::move(key);
+      m_candidate_area = next.area;
+      if (m_options.confirmations == 0 || m_candidate_repeats < m_options.confirmations) {
+        if (m_consecutive_rejections > m_options.max_rejections)
+          throw numerical_error(polygrain::detail::concat(
+              "stress_contour: ", m_consecutive_rejections, " consecutive recomputations of the external contour up "
+              "to step ", sim.step_count() + 1, " (t = ", sim.time(), ") enclose ", next.area, " instead of ~",
+              m_load.area, " (", next.loop_count, " loops, ", next.open_chains, " open chains) and did not settle on "
+              "one contour; the sample has cracked or fallen apart"));
+        m_steps_since = m_options.refresh_interval;  // retry in the next step
+        return;
+      }
+      ++m_confirmed;  // the same contour `confirmations` times: applied below
     }
     m_consecutive_rejections = 0;
+    m_candidate_repeats = 0;
     if (!(next.area >= m_options.min_area_fraction * polygon_area(sim)))
       throw numerical_error(polygrain::detail::concat(
           "stress_contour: the external contour at step ", sim.step_count() + 1, " (t = ", sim.time(),
@@ -183,6 +242,18 @@ class stress_contour {
     m_steps_since = 0;
     m_valid = true;
     m_signature = contact_signature(sim);
+  }
+
+  // At the first computation: kn from the options or the law, and the design stress refused if S cannot resolve it.
+  template <class Sim>
+  void check_resolution(Sim const& sim, external_contour<S> const& first) {
+    m_kn = m_options.kn > 0 ? m_options.kn : detail::normal_stiffness_of<S>(sim.law());
+    if (!(m_options.design_stress > 0)) return;
+    if (!(m_kn > 0))
+      throw invalid_argument("stress_contour: design_stress is set but kn is unknown (the law exposes none): set "
+                             "stress_contour_options::kn for the resolution check");
+    require_resolved_stress<S>("stress_contour", m_options.design_stress, m_kn, first.length_scale,
+                               first.coordinate_magnitude, m_options.max_stress_error);
   }
 
   template <class Sim>
@@ -266,6 +337,10 @@ class stress_contour {
   boundary_load<S> m_load;
   std::vector<topology_event> m_log;
   S m_polygon_area = -1;  // Σ of the shapes' areas, computed once
+  S m_kn = 0;             // the resolution check's stiffness (0: unknown)
+  std::vector<std::pair<std::size_t, std::size_t>> m_candidate_key;  // the last rejected recomputation's topology
+  S m_candidate_area = 0;                                            // ... and area
+  std::size_t m_candidate_repeats = 0, m_confirmed = 0;
   std::uint64_t m_signature = 0;
   std::size_t m_steps_since = 0, m_recomputations = 0, m_rejected = 0, m_consecutive_rejections = 0;
   bool m_valid = false;

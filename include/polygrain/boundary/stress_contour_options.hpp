@@ -6,6 +6,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "polygrain/boundary/stress_resolution.hpp"
+
 namespace polygrain::boundary {
 
 /// Where the boundary damping −m_i γb v_i of Eq. (fbound) acts. The paper writes it per segment (docs/model.md erratum
@@ -33,8 +35,22 @@ struct stress_contour_options {
   /// rejected (the previous segments stay) and recomputed in the next step: a real deformation changes the area
   /// by ~p/kn per ramp, a topology change by the area of one notch (~1e-4 of a 10×10 sample).
   S max_area_jump = S(1e-3);
-  /// That many rejections in a row mean the sample really changed shape that fast: numerical_error.
+  /// A rejected recomputation that comes back the same (same owner-edge set, same area to max_area_jump/100) in
+  /// this many consecutive steps is a lasting change of the contour, not a lost way, and is applied: a polygon
+  /// that came loose from a corner of a quiescent sample (an island now) or touched it again.
+  std::size_t confirmations = 10;
+  /// That many rejections in a row whose results keep changing mean the sample really changed shape that fast:
+  /// numerical_error ("cracked or fallen apart").
   std::size_t max_rejections = 100;
+  /// Numerical resolution (boundary/stress_resolution.hpp): the contact stiffness kn in the units of σ (0: taken
+  /// from the simulation's law when it exposes one, as paper_law's part<0>().kn() does) ...
+  S kn = 0;
+  /// ... and the stress the run is to hold and measure (e.g. the target p). With design_stress > 0 the contour
+  /// refuses it at its first step, when it first sees the geometry, if the scalar type cannot resolve it:
+  /// stress_error_bound(design_stress/kn, ℓ, X) > max_stress_error throws numerical_error naming the reason.
+  S design_stress = 0;
+  /// The largest relative stress error accepted (by the check above and by protocol::relax).
+  S max_stress_error = S(default_max_stress_error);
   /// Topology changes kept in stress_contour::topology_log() (the counter keeps counting beyond).
   std::size_t max_logged_changes = 1000;
 };

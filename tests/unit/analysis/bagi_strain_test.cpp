@@ -97,3 +97,26 @@ TEST_CASE("analysis: Bagi strain rejects mismatched inputs and a bad area", "[an
   REQUIRE_THROWS_WITH(bagi_strain(two, one, 1.0), Catch::Matchers::Contains("2 segments and 1 displacements"));
   REQUIRE_THROWS_AS(bagi_strain(two, two, -0.5), polygrain::invalid_argument);
 }
+
+TEST_CASE("analysis: Bagi strain does not depend on where the contour is (1e6 away: same strain)", "[analysis]") {
+  // The inputs are segment vectors and displacements, both differences: a contour far from the origin gives the
+  // same strain up to the round-off of forming those differences (ε·1e6 on unit segments).
+  std::vector<v2> const square = {v2(0, 0), v2(1, 0), v2(1, 1), v2(0, 1)};
+  Eigen::Matrix2d G;
+  G << 1e-5, 2e-6, -3e-6, -4e-6;
+  auto strain_at = [&](v2 const& shift) {
+    std::vector<v2> seg, du;
+    for (std::size_t k = 0; k < 4; ++k) {
+      v2 const a = square[k] + shift, b = square[(k + 1) % 4] + shift;
+      seg.push_back(b - a);
+      v2 const m = (a + b) / 2;
+      v2 const moved = m + G * (m - shift);  // the same affine field, about the contour
+      du.push_back(moved - m);
+    }
+    return polygrain::analysis::bagi_strain(seg, du, 1.0);
+  };
+  auto const near = strain_at(v2(0, 0)), far = strain_at(v2(1e6, 1e6));
+  Eigen::Matrix2d const sym = (G + G.transpose()) / 2;
+  CHECK((near - sym).cwiseAbs().maxCoeff() < 1e-15);  // du formed from unit coordinates: ε
+  CHECK((far - sym).cwiseAbs().maxCoeff() < 1e-9);  // du ~ 1e-5 formed from coordinates ~1e6: ε·1e6 = 2e-10
+}

@@ -61,3 +61,30 @@ TEST_CASE("analysis: boundary stress rejects mismatched inputs and a bad area", 
   REQUIRE_THROWS_WITH(boundary_stress(mid, mid, 0.0), Catch::Matchers::Contains("got 0"));
   REQUIRE_THROWS_AS(boundary_stress(mid, mid, std::nan("")), polygrain::invalid_argument);
 }
+
+TEST_CASE("analysis: boundary stress is measured about a local origin: a contour 1e6 away gives the same stress",
+          "[analysis]") {
+  // An unbalanced load (Σ f ≠ 0, as while the boundary damping still acts): about the world origin the stress of
+  // a contour 1e6 away would change by 1e6·|Σ f|/A; about the midpoints' centroid it is the same as at the origin.
+  std::mt19937_64 rng(7);
+  auto const poly = polygrain_test::random_star(rng, 30, v2(-1, 2), v2(2, 7));
+  std::vector<v2> mid, force, far_mid;
+  for (std::size_t k = 0; k < poly.size(); ++k) {
+    v2 const a = poly[k], b = poly[(k + 1) % poly.size()];
+    v2 const d = b - a;
+    mid.push_back((a + b) / 2);
+    far_mid.push_back((a + b) / 2 + v2(1e6, -1e6));
+    force.push_back(v2(-d.y(), 0.5 * d.x()) + v2(1e-3, 2e-3));  // σ = diag(1, 0.5) plus a net force
+  }
+  double const area = polygrain_test::shoelace(poly);
+  auto const near = boundary_stress(mid, force, area), far = boundary_stress(far_mid, force, area);
+  CAPTURE(near, far);
+  // Round-off of the shifted midpoints: ε·1e6 = 2.2e-10 per coordinate.
+  CHECK((near - far).cwiseAbs().maxCoeff() < 1e-8);
+  // About an explicit origin: the same as shifting the points.
+  auto const o = polygrain::analysis::local_origin(mid);
+  CHECK((boundary_stress(mid, force, area, o) - near).cwiseAbs().maxCoeff() < 1e-14);
+  // About the world origin, far away, the net force shows up ×1e6.
+  CHECK((boundary_stress(far_mid, force, area, v2(0, 0)) - near).cwiseAbs().maxCoeff() > 1);
+  REQUIRE_THROWS_AS(boundary_stress(mid, force, area, v2(std::nan(""), 0)), polygrain::invalid_argument);
+}

@@ -268,3 +268,27 @@ TEST_CASE("external_contour: a shared edge of two touching squares is interior",
   CHECK(c.area == Approx(2.0));
   CHECK(c.loop_count == 1);
 }
+
+TEST_CASE("compute_external_contour: tolerances relative to ℓ, never below the round-off of the coordinates",
+          "[boundary]") {
+  using polygrain::boundary::contour_tolerances;
+  // Double near the origin: the ℓ-relative values exactly.
+  auto const d = contour_tolerances(1.0, 10.0);
+  CHECK(d.match == polygrain::boundary::contour_tolerance);
+  CHECK(d.membrane == polygrain::boundary::contour_membrane_width);
+  CHECK(d.bridge == polygrain::boundary::contour_bridge_tolerance);
+  // Float at X = 10 ℓ, or double 1e8 ℓ from the origin: raised to contour_round_off·ε·X, the others with it.
+  auto const f = contour_tolerances(1.0f, 10.0f);
+  CHECK(f.match == Approx(256 * 1.1920929e-7 * 10).epsilon(1e-6));
+  CHECK(f.membrane == Approx(4 * f.match));
+  CHECK(f.bridge == Approx(16 * f.match));
+  auto const far = contour_tolerances(1.0, 1e8);
+  CHECK(far.match == Approx(256 * 2.220446049250313e-16 * 1e8));
+  // ... and the contour reports what it used.
+  poly_list const squares = {{pt(0, 0), pt(1, 0), pt(1, 1), pt(0, 1)}, {pt(1, 0), pt(2, 0), pt(2, 1), pt(1, 1)}};
+  auto const c = compute_external_contour<double>([&](std::size_t i) { return squares[i]; }, 2, pair_list{{0, 1}});
+  CHECK(c.length_scale == Approx(1));
+  CHECK(c.coordinate_magnitude == 2);
+  CHECK(c.tolerances.match == d.match);
+  CHECK(c.area == Approx(2));
+}

@@ -156,3 +156,32 @@ TEST_CASE("stress_contour: bad options and stresses are rejected with the value"
   CHECK_THROWS_WITH(d.set_stress(std::nan(""), 1), Contains("finite"));
   CHECK_THROWS_AS(d.set_gamma_b(std::numeric_limits<double>::infinity()), polygrain::invalid_argument);
 }
+
+TEST_CASE("stress_contour: a design stress the scalar type cannot resolve is refused at the first step",
+          "[boundary]") {
+  using Catch::Matchers::Contains;
+  auto const smp = polygrain::geometry::build_sample(polygrain::geometry::voronoi_tessellation<double>(4, 4, 1.0, 2));
+  auto make = [&](double design) {
+    boundary::stress_contour_options<double> o;
+    o.design_stress = design;
+    return sim_t(polygrain::engine::make_scene(smp.polygons, 1.0), unit_law(), {}, boundary::stress_contour<double>(o));
+  };
+  // kn = 1 from the law; X ≈ 4.4, ℓ = 1: the bound 8 ε·X/(σ/kn·ℓ) is ~8e-3 at 1e-12, ~8e-2 at 1e-13.
+  auto ok = make(1e-12);
+  ok.step(0.01);
+  CHECK(ok.boundary().kn() == 1);
+  CHECK(ok.boundary().length_scale() == Approx(1));
+  ok.boundary().set_stress(1e-3, 1e-3);
+  CHECK(ok.boundary().stress_error() == Approx(8 * 2.220446049250313e-16 * ok.boundary().coordinate_magnitude() / 1e-3));
+  auto bad = make(1e-13);
+  REQUIRE_THROWS_WITH(bad.step(0.01), Contains("stress_contour: stress/kn = ") && Contains("overlap depth") &&
+                                          Contains("below what double resolves"));
+  // Unknown before the first step.
+  CHECK(std::isnan(make(0).boundary().stress_error()));
+  boundary::stress_contour_options<double> o;
+  o.max_stress_error = 0;
+  REQUIRE_THROWS_AS(boundary::stress_contour<double>(o), polygrain::invalid_argument);
+  o.max_stress_error = 1e-2;
+  o.design_stress = -1;
+  REQUIRE_THROWS_AS(boundary::stress_contour<double>(o), polygrain::invalid_argument);
+}
