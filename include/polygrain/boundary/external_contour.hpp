@@ -27,9 +27,10 @@ namespace polygrain::boundary {
 inline constexpr double contour_tolerance = 1e-9;
 
 /// The floor of the matching tolerance in units of ε·X, ε = std::numeric_limits<S>::epsilon() and X the largest
-/// |coordinate| of a vertex: two computations of one crossing from nearly parallel edges disagree by a few hundred
-/// ε·X (measured in float on 10×10 samples: with a floor of 16 ε·X chains broke at crossings; 256 keeps them).
-/// In double at |x| ≲ 10⁵ ℓ the floor is below 1e-9 ℓ and changes nothing.
+/// |coordinate| of a vertex: a crossing computed from two nearly parallel edges carries many ulps of ε·X. 256 is
+/// a chosen margin, not a measured optimum (no other value was tried); with it float runs of the 10×10 test packing
+/// at p/kn = 1e-2 … 1e-4 kept one closed contour (before, the 1e-9 ℓ tolerance lay below float's ulp and the chains
+/// broke). In double at |x| ≲ 10⁵ ℓ the floor is below 1e-9 ℓ and changes nothing.
 inline constexpr double contour_round_off = 256;
 
 /// Membrane width of compute_external_contour(), relative to ℓ: two facing edges (opposite orientations, nearly
