@@ -6,6 +6,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -27,13 +28,16 @@ struct blow_up_guard_options {
   /// An overlap whose mean depth A/L_c exceeds this fraction of the smaller body's bounding radius: the
   /// overlap model has lost its meaning (docs/model.md §1.2); packings at p/kn = 1e-2 stay below 0.05.
   S max_depth_fraction = S(0.25);
-  /// Energy created within one window, beyond the external work, as a multiple of the energy present at the
-  /// window's start plus the work put in: mechanical energy H = E_kin + E_elastic can only grow by the work
-  /// of external forces (boundary drivers, gravity, prescribed bodies); dampers and friction only take.
-  /// Stable runs create < 1e-2 of it per window (integration and law residuals, docs/energy.md).
+  /// Energy created beyond the external work, as a multiple of the energy present at the start plus the work
+  /// put in, over the last window and over the last `long_windows` windows (fast and slow growth): mechanical
+  /// energy H = E_kin + E_elastic can only grow by the work of external forces (boundary drivers, gravity,
+  /// prescribed bodies); dampers and friction only take. Stable runs show a loss in every window (measured
+  /// on the engine tests' packings: worst −0.003); blow-ups create 2–20 × the energy present.
   S max_energy_gain = S(1);
-  /// Steps per energy window (the reference H and the work are reset at each window's end).
-  std::uint64_t window = 500;
+  /// Steps per energy window.
+  std::uint64_t window = 100;
+  /// Windows of the long comparison (window × long_windows steps).
+  std::uint64_t long_windows = 10;
 };
 
 /// The accumulators of the guard. The engine calls, per step: begin_step(); contact(...) for every contact;
@@ -49,12 +53,13 @@ class blow_up_guard {
 
   void set_options(options_type const& o) {
     auto bad = [](S v) { return !(v > 0) || std::isnan(v); };
-    if (bad(o.max_step_fraction) || bad(o.max_depth_fraction) || bad(o.max_energy_gain) || o.window == 0)
+    if (bad(o.max_step_fraction) || bad(o.max_depth_fraction) || bad(o.max_energy_gain) || o.window == 0 ||
+        o.long_windows == 0 || o.long_windows > max_long_windows)
       throw invalid_argument(polygrain::detail::concat(
-          "blow_up_guard_options: thresholds must be > 0 (+inf switches a criterion off) and window >= 1, got "
-          "max_step_fraction = ",
+          "blow_up_guard_options: thresholds must be > 0 (+inf switches a criterion off), window >= 1 and "
+          "1 <= long_windows <= ", max_long_windows, ", got max_step_fraction = ",
           o.max_step_fraction, ", max_depth_fraction = ", o.max_depth_fraction,
-          ", max_energy_gain = ", o.max_energy_gain, ", window = ", o.window));
+          ", max_energy_gain = ", o.max_energy_gain, ", window = ", o.window, ", long_windows = ", o.long_windows));
     m_options = o;
     restart();
   }
@@ -63,9 +68,10 @@ class blow_up_guard {
 
   /// Forgets the energy reference (after a checkpoint is loaded, or state is changed by hand).
   void restart() noexcept {
-    m_reference = -1;
+    m_started = false;
     m_work = m_input = 0;
     m_in_window = 0;
+    m_windows = 0;
   }
 
   void begin_step() noexcept {
@@ -120,36 +126,57 @@ class blow_up_guard {
     // forces on the relative motion (internal), rectangle rule at the velocities the forces were evaluated with.
     S const external = (m_free_power - m_contact_power) * dt;
     S const energy = m_kinetic + m_elastic;
-    if (m_reference < 0) {
-      m_reference = energy;
-    } else {
-      m_work += external;
-      m_input += std::max(external, S(0));
+    if (!m_started) {
+      m_started = true;
+      m_history[0] = {energy, S(0), S(0)};
+      return {};
     }
+    m_work += external;
+    m_input += std::max(external, S(0));
     if (++m_in_window < m_options.window) return {};
-    S const created = energy - m_reference - m_work;
-    // A floor on the scale: a packing at rest and unloaded has H = 0; round-off must not read as creation.
-    S const scale = m_reference + m_input + std::numeric_limits<S>::min() / std::numeric_limits<S>::epsilon();
-    m_last_gain = created / scale;
-    if (created > m_options.max_energy_gain * scale)
-      return polygrain::detail::concat("the mechanical energy grew by ", created, " beyond the external work in ",
-                                     m_in_window, " steps (", m_last_gain,
-                                     " × the energy present plus the work put in; max_energy_gain = ",
-                                     m_options.max_energy_gain, "); the body of largest kinetic energy is ",
-                                     m_hottest);
-    m_reference = energy;
+    // m_history[k % size]: the energy at the end of window k, and the work and input of window k.
+    std::uint64_t const now = ++m_windows;
+    m_history[now % m_history.size()] = {energy, m_work, m_input};
     m_work = m_input = 0;
     m_in_window = 0;
+    m_last_gain = -std::numeric_limits<S>::infinity();
+    for (std::uint64_t lag : {std::uint64_t(1), m_options.long_windows}) {
+      if (lag > now) continue;
+      S work = 0, input = 0;
+      for (std::uint64_t k = now - lag + 1; k <= now; ++k) {
+        work += m_history[k % m_history.size()].work;
+        input += m_history[k % m_history.size()].input;
+      }
+      S const start = m_history[(now - lag) % m_history.size()].energy;
+      S const created = energy - start - work;
+      // A floor on the scale: a packing at rest and unloaded has H = 0; round-off must not read as creation.
+      S const scale = start + input + std::numeric_limits<S>::min() / std::numeric_limits<S>::epsilon();
+      m_last_gain = std::max(m_last_gain, created / scale);
+      if (created > m_options.max_energy_gain * scale)
+        return polygrain::detail::concat("the mechanical energy grew by ", created, " beyond the external work in ",
+                                         lag * m_options.window, " steps (", created / scale,
+                                         " × the energy present plus the work put in; max_energy_gain = ",
+                                         m_options.max_energy_gain, "); the body of largest kinetic energy is ",
+                                         m_hottest);
+    }
     return {};
   }
 
-  /// The energy created in the last completed window, relative to its scale (diagnostics, docs/engine.md).
+  /// The energy created in the last completed window (the larger of the short and the long comparison),
+  /// relative to its scale: < 0 is a loss (diagnostics, docs/engine.md).
   S last_energy_gain() const noexcept { return m_last_gain; }
 
  private:
+  static constexpr std::uint64_t max_long_windows = 63;
+  struct window_record {
+    S energy, work, input;
+  };
+
   options_type m_options{};
-  S m_reference = -1, m_work = 0, m_input = 0, m_last_gain = 0;
-  std::uint64_t m_in_window = 0;
+  std::array<window_record, max_long_windows + 1> m_history{};
+  bool m_started = false;
+  S m_work = 0, m_input = 0, m_last_gain = 0;
+  std::uint64_t m_in_window = 0, m_windows = 0;
   S m_elastic = 0, m_contact_power = 0, m_free_power = 0, m_kinetic = 0, m_hottest_energy = 0;
   S m_deepest = 0, m_fastest = 0;
   std::uint32_t m_deep_i = 0, m_deep_j = 0, m_fast_body = 0, m_hottest = 0;

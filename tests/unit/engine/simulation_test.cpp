@@ -226,20 +226,21 @@ TEST_CASE("engine: invalid time steps and blow-ups are reported", "[engine]") {
   REQUIRE_THROWS_WITH(sim.step(0.01), Contains("dt = 0.01 exceeds the stability limit 0.004"));
   sim.step(advice.dt_critical / 2);
   // Real blow-ups, stopped by the guard with the step, the time, dt and the advisor's limit (for the network
-  // at the failing step) named, long before any NaN: at the paper's dt = 0.01 t_s a body moves 0.17 of its size in one step at step 29; at 0.0051
-  // (above this packing's measured limit, 0.0035) an overlap reaches a quarter of the smaller body at step 146.
+  // at the failing step) named, long before any NaN. At the paper's dt = 0.01 t_s a body moves 0.17 of its
+  // size in one step at step 29. At 0.0051 (above this packing's measured limit, 0.003) the first energy
+  // window (steps 2–101) has created 5.8 × the energy present; with the energy criterion off, an overlap
+  // reaches a quarter of the smaller body at step 146.
   paper_sim<double> wild(busy_packing<double>(2), unit_paper_law<double>());
   REQUIRE_THROWS_WITH(wild.run(0.01, 1000),
                       Contains("blow-up at step 29") && Contains("dt = 0.01") && Contains("advisor's limit is 0.00") &&
                           Contains("of its bounding radius in one step"));
   paper_sim<double> edge(busy_packing<double>(2), unit_paper_law<double>());
-  REQUIRE_THROWS_WITH(edge.run(0.0051, 4000), Contains("blow-up at step 146") && Contains("overlap of bodies"));
-  // Only the energy criterion on: energy created without work input, within the first window.
-  paper_sim<double> energy(busy_packing<double>(2), unit_paper_law<double>());
-  engine::blow_up_guard_options<double> only_energy;
-  only_energy.max_step_fraction = only_energy.max_depth_fraction = INFINITY;
-  energy.set_blow_up_guard(only_energy);
-  REQUIRE_THROWS_WITH(energy.run(0.0051, 4000), Contains("mechanical energy grew"));
+  REQUIRE_THROWS_WITH(edge.run(0.0051, 4000), Contains("blow-up at step 101") && Contains("mechanical energy grew"));
+  paper_sim<double> deep(busy_packing<double>(2), unit_paper_law<double>());
+  engine::blow_up_guard_options<double> no_energy;
+  no_energy.max_energy_gain = INFINITY;
+  deep.set_blow_up_guard(no_energy);
+  REQUIRE_THROWS_WITH(deep.run(0.0051, 4000), Contains("blow-up at step 146") && Contains("overlap of bodies"));
   // Switched off, the same run goes on silently (what the guard is for).
   paper_sim<double> off(busy_packing<double>(2), unit_paper_law<double>());
   engine::blow_up_guard_options<double> none;
@@ -257,15 +258,16 @@ TEST_CASE("engine: invalid time steps and blow-ups are reported", "[engine]") {
 }
 
 TEST_CASE("engine: the blow-up guard stays quiet on stable runs and books dissipation", "[engine]") {
-  // Seeds 1–5 at dt_packing for 10 t_s: every energy window must show loss (the dampers and friction take),
-  // measured worst window gain −0.003 (a loss of 0.3 % of the window's energy); nothing trips.
+  // Seeds 1, 3, 5 at dt_packing for 9 t_s: every energy window must show a loss (the dampers and friction
+  // take). Measured worst gain over seeds 1–5: −0.013 within these 9 t_s (each window loses ≥ 1.3 % of the
+  // energy present), −4e-4 within 20 t_s (a packing nearly at rest has little left to lose).
   for (std::uint64_t seed : {1, 3, 5}) {
     paper_sim<double> sim(busy_packing<double>(seed), unit_paper_law<double>());
     double worst = -INFINITY;
-    auto const window = sim.guard().options().window;
+    auto const first_window = sim.guard().options().window + 1;
     for (std::uint64_t k = 1; k <= 6000; ++k) {
       sim.step(dt_packing);
-      if (k % window == 0) worst = std::max(worst, sim.guard().last_energy_gain());
+      if (k >= first_window) worst = std::max(worst, sim.guard().last_energy_gain());
     }
     CAPTURE(seed, worst);
     CHECK(worst < 0);
