@@ -34,29 +34,40 @@ namespace polygrain::testing {
 /// is enough for a law built with kn = 1. Set kn, mu and gamma_n to the law's own values: they are what the
 /// checks compare against.
 struct contact_law_options {
-  /// The law's Coulomb coefficient: slide_saturates expects |ft_elastic| → mu·fn_elastic. +∞ = no-slip law
-  /// (Calvetti): slide_saturates then checks that the contact never slides, coulomb_bound is skipped.
+  /// The law's Coulomb coefficient: slide_saturates expects |ft_elastic| → mu·fn_elastic and coulomb_bound
+  /// bounds both ft_elastic and the applied ft by it. 0 = a law that cannot stick (ft_elastic must stay 0, the
+  /// contact slides at every tangential motion). +∞ = no-slip law (Calvetti): slide_saturates then checks that
+  /// the contact never slides, coulomb_bound is skipped.
   double mu = 0.5;
   /// The law's normal stiffness (fn_elastic = kn·A/L_c for a linear law): sets the force scale, the time step
   /// and the analytic restitution.
   double kn = 1.0;
   /// The law's normal damping rate γn (fn includes γn·m·v_n): enters the analytic restitution.
   double gamma_n = 0.0;
-  /// Expected restitution of the head-on collision; NaN: the analytic e = exp(−ζπ/√(1−ζ²)) of a linear spring
-  /// kn and dashpot γn·m (ζ = γn/(2√(kn/m)); e = 0 for ζ ≥ 1). Set it for a nonlinear normal law.
+  /// Expected restitution of the head-on collision; NaN: that of a linear spring kn and dashpot γn·m
+  /// (ζ = γn/(2√(kn/m))), unclipped, e = exp(−ζπ/√(1−ζ²)) (0 for ζ ≥ 1), or clipped at fn = 0 when the law's fn
+  /// never goes negative in the collision (computed by the kit). Set it for a nonlinear normal law.
   double restitution = std::numeric_limits<double>::quiet_NaN();
   double length = 1.0;  ///< ℓ: contact-line length of the scripted contacts, size of the scripted bodies
   double mass = 0.5;    ///< effective mass m of the scripted pairs (two unit masses)
   /// Time step of the scripted motions; NaN: 0.01·√(mass/kn). The collision uses its own, finer step.
   double dt = std::numeric_limits<double>::quiet_NaN();
   /// Relative tolerance of the exact identities (raised to 64 ulps of the law's scalar; 1024 ulps where the
-  /// check accumulates a history over hundreds of steps).
-  double tolerance = 1e-6;
-  double restitution_tolerance = 1e-3;  ///< absolute tolerance on e
-  /// scalar_generic: float and double runs agree to ulps·ε_float of the force scale.
-  double scalar_tolerance_ulps = 256;
+  /// check accumulates a history over hundreds of steps). Measured on the library's laws and the
+  /// custom_contact_law example in double: at most 4e-16 (2 ulps; frame_independence with SI parameters); the
+  /// default leaves room for laws with much more arithmetic (it was 1e-6). In float the ulps floors decide.
+  double tolerance = 1e-12;
+  /// Absolute tolerance on e. The kit's own integration of the collision is off by at most 4.4e-5 (clipped
+  /// dashpot, ζ = 1.5; 1.5e-5 for the paper's law, 7e-6 for the Hertz example against its RK4 reference):
+  /// 5e-4 is 11× that (it was 1e-3).
+  double restitution_tolerance = 5e-4;
+  /// scalar_generic: float and double runs agree to ulps·ε_float of the force scale. Measured at most
+  /// 1.34 ε_float (Hertz example; 0.48–1.24 for the library's laws): 16 is 12× that (it was 256); a law that
+  /// loses precision in float is off by ~1e5.
+  double scalar_tolerance_ulps = 16;
   /// transition_continuity: the largest per-step force jump at a 2 ↔ 4 crossing transition may be at most this
-  /// factor times the largest per-step change elsewhere in the same scripted motion.
+  /// factor times the largest per-step change elsewhere in the same scripted motion (measured ratio: 0.996 for
+  /// the paper's law, at most 0.85 for the others; 5.5 for a finite-difference dashpot).
   double continuity_factor = 2.0;
   std::string name = "contact law";  ///< heads the report
 };
@@ -70,6 +81,17 @@ struct has_with_scalar : std::false_type {};
 template <class L, class T>
 struct has_with_scalar<L, T, std::void_t<decltype(std::declval<L const&>().template with_scalar<T>())>>
     : std::true_type {};
+
+/// Does the call also accept an rvalue history, i.e. does it take the history by value or by const& (allowed by
+/// the contract: such a law cannot write its history, so it behaves as a law without state)?
+template <class L, class = void>
+struct history_by_value_or_const_ref : std::false_type {};
+template <class L>
+struct history_by_value_or_const_ref<
+    L, std::void_t<decltype(std::declval<L const&>()(
+           std::declval<contact::contact_geometry<typename L::scalar_type> const&>(),
+           std::declval<contact::contact_kinematics<typename L::scalar_type> const&>(),
+           std::declval<typename L::history_type>(), std::declval<typename L::scalar_type>()))>> : std::true_type {};
 
 inline v2 rotate(v2 const& a, double angle) {
   double const c = std::cos(angle), s = std::sin(angle);
@@ -166,12 +188,13 @@ inline bool finite(record const& r) {
 struct scales {
   double ell, kn, mass, dt, mu;
   bool no_slip;
-  double area0;   ///< A of the reference contact: depth 0.01 ℓ along L_c = ℓ
-  double force0;  ///< kn·0.01ℓ: the force scale
-  double fn0;     ///< the law's fn_elastic at the reference contact, at rest
-  double kt;      ///< tangential stiffness measured by a 1e-6 ℓ stick displacement (0 when none)
-  double xi_cap;  ///< μ·fn0/kt: the tangential displacement at which the contact starts to slide
-  double travel;  ///< tangential travel of the sliding scripts: 3·xi_cap (0.05 ℓ when it cannot slide)
+  bool frictionless;  ///< μ = 0: every tangential motion slides, ft_elastic must stay 0 (kt cannot be measured)
+  double area0;       ///< A of the reference contact: depth 0.01 ℓ along L_c = ℓ
+  double force0;      ///< kn·0.01ℓ: the force scale
+  double fn0;         ///< the law's fn_elastic at the reference contact, at rest
+  double kt;          ///< tangential stiffness measured by a 1e-6 ℓ stick displacement (0 when none)
+  double xi_cap;      ///< μ·fn0/kt: the tangential displacement at which the contact starts to slide
+  double travel;      ///< tangential travel of the sliding scripts: 3·xi_cap (0.05 ℓ when it cannot slide)
   double tol_exact, tol_accum;
 };
 
@@ -185,6 +208,7 @@ scales measure_scales(Law const& law, contact_law_options const& o) {
   sc.dt = std::isnan(o.dt) ? 0.01 * std::sqrt(o.mass / o.kn) : o.dt;
   sc.mu = o.mu;
   sc.no_slip = std::isinf(o.mu);
+  sc.frictionless = o.mu == 0;
   sc.area0 = 0.01 * o.length * o.length;
   sc.force0 = o.kn * 0.01 * o.length;
   double const eps = double(std::numeric_limits<S>::epsilon());
@@ -198,7 +222,7 @@ scales measure_scales(Law const& law, contact_law_options const& o) {
   auto const r = call(law, p, {sc.area0, o.length, 0, probe / sc.dt, sc.dt}, o.mass, h2);
   sc.kt = (std::isfinite(r.ft_elastic) && r.ft_elastic > 0) ? r.ft_elastic / probe : 0;
   bool const can_slide = !sc.no_slip && sc.kt > 0 && sc.fn0 > 0 && std::isfinite(sc.fn0);
-  sc.xi_cap = can_slide ? sc.mu * sc.fn0 / sc.kt : std::numeric_limits<double>::infinity();
+  sc.xi_cap = sc.frictionless ? 0.0 : can_slide ? sc.mu * sc.fn0 / sc.kt : std::numeric_limits<double>::infinity();
   sc.travel = (can_slide && sc.xi_cap > 0) ? 3 * sc.xi_cap : 0.05 * o.length;
   return sc;
 }
@@ -291,6 +315,12 @@ void repulsive_under_compression(Law const& law, scales const& sc, report& rep, 
 template <class Law>
 void coulomb_bound(Law const& law, scales const& sc, report& rep) {
   // Sustained sliding while the normal force first stays and then falls to a quarter: the cap must follow.
+  // Two bounds (docs/model.md §1.4): the elastic part obeys |ft_elastic| ≤ μ·F_n^e with F_n^e = max(fn_elastic, 0)
+  // (docs/model.md erratum 13), and the applied force exceeds that cap by no more than the law's viscous part,
+  // |ft| ≤ μ·F_n^e + |ft_v|. ft_v is measured, not assumed: it is ft − ft_elastic of a fresh contact (H{}) in the
+  // same geometry and kinematics, i.e. the tangential dashpot at this v_t. A law that caps ft_elastic but applies
+  // an uncapped ft (its report then lies about the force it exerts) fails the second bound; a law that switches
+  // its dashpot off while sliding, or caps the total ft, passes both.
   std::size_t const n = 300;
   std::vector<step> steps(n);
   for (std::size_t s = 0; s < n; ++s) {
@@ -299,28 +329,46 @@ void coulomb_bound(Law const& law, scales const& sc, report& rep) {
     double const vn = u < 0.5 ? 0 : -1.5 * sc.area0 / (double(n) * sc.dt) / sc.ell;  // separating
     steps[s] = {area, sc.ell, vn, sc.travel / (0.5 * double(n) * sc.dt), sc.dt};
   }
+  placement const p = place(sc.ell, {});
   typename Law::history_type h{};
-  auto const rs = run(law, steps, place(sc.ell, {}), sc.mass, h);
-  double worst = 0;
-  std::size_t worst_step = 0;
-  bool ok = true;
+  auto const rs = run(law, steps, p, sc.mass, h);
+  // Excesses over the two bounds, as forces (μ = 0 then needs no division by a zero cap).
+  double worst_elastic = -std::numeric_limits<double>::infinity(), worst_applied = worst_elastic;
+  double ratio_elastic = 0, viscous_max = 0;
+  std::size_t step_elastic = 0, step_applied = 0;
+  bool ok_elastic = true, ok_applied = true;
   for (std::size_t s = 0; s < rs.size(); ++s) {
-    double const bound = sc.mu * rs[s].fn_elastic;
-    if (!(std::abs(rs[s].ft_elastic) <= bound * (1 + sc.tol_exact))) ok = false;  // also fails on NaN
-    double const ratio = std::abs(rs[s].ft_elastic) / bound;
-    if (!(ratio <= worst)) worst = ratio, worst_step = s;
+    double const cap = sc.mu * std::max(rs[s].fn_elastic, 0.0);
+    typename Law::history_type fresh{};
+    auto const f = call(law, p, steps[s], sc.mass, fresh);
+    double const viscous = std::abs(f.ft - f.ft_elastic);
+    viscous_max = std::max(viscous_max, viscous);
+    double const ex_e = std::abs(rs[s].ft_elastic) - cap, ex_a = std::abs(rs[s].ft) - cap - viscous;
+    if (!(ex_e <= sc.tol_exact * cap)) ok_elastic = false;  // also fails on NaN
+    if (!(ex_a <= sc.tol_exact * (cap + viscous + std::abs(rs[s].ft)))) ok_applied = false;
+    if (!(ex_e <= worst_elastic)) worst_elastic = ex_e, step_elastic = s;
+    if (!(ex_a <= worst_applied)) worst_applied = ex_a, step_applied = s;
+    if (cap > 0) ratio_elastic = std::max(ratio_elastic, std::abs(rs[s].ft_elastic) / cap);
   }
+  bool const ok = ok_elastic && ok_applied;
   rep.add("coulomb_bound", ok,
-          concat("max |ft_elastic| / (mu fn_elastic) = ", worst, " at step ", worst_step, " of ", n, " (mu = ", sc.mu,
-                 ", allowed 1 + ", sc.tol_exact, ")"));
+          concat(sc.mu > 0 ? concat("max |ft_elastic| / (mu fn_elastic) = ", ratio_elastic, "; ") : std::string(),
+                 "max (|ft_elastic| - mu fn_elastic) = ", worst_elastic, " at step ", step_elastic,
+                 ok_elastic ? "" : " (elastic part above the cap)",
+                 "; max (|ft| - mu fn_elastic - |ft_v|) = ", worst_applied, " at step ", step_applied,
+                 ok_applied ? "" : " (applied force above the cap plus the dashpot: ft - ft_elastic is not viscous)",
+                 " over ", n, " sliding steps (mu = ", sc.mu, ", force scale ", sc.force0, ", largest |ft_v| ",
+                 viscous_max, ", relative tolerance ", sc.tol_exact, ")"));
 }
 
 template <class Law>
 void stick_is_reversible(Law const& law, scales const& sc, report& rep) {
   // A tangential load–unload cycle far below the cap (10 % of xi_cap): the elastic tangential force must come
   // back to its start and the loop ∮ ft_elastic dx_t (trapezoidal, so exact for a linear spring) must vanish.
-  // Only the elastic parts are used, so the law's dampers need not be switched off.
-  double const amp = std::isfinite(sc.xi_cap) ? 0.1 * sc.xi_cap : 1e-3 * sc.ell;
+  // Only the elastic parts are used, so the law's dampers need not be switched off. With μ = 0 there is no stick
+  // range: the same cycle (±1e-3 ℓ) must then leave ft_elastic at 0 throughout; sliding is what it must do.
+  bool const finite_cap = std::isfinite(sc.xi_cap) && !sc.frictionless;
+  double const amp = finite_cap ? 0.1 * sc.xi_cap : 1e-3 * sc.ell;
   std::size_t const half = 100;
   double const v = amp / (double(half) * sc.dt);
   placement const p = place(sc.ell, {});
@@ -342,11 +390,16 @@ void stick_is_reversible(Law const& law, scales const& sc, report& rep) {
   double const energy = 0.5 * peak * amp;  // elastic energy at the turning point
   bool const back = std::abs(end - start) <= sc.tol_accum * std::max(peak, sc.tol_exact * sc.force0);
   bool const lossless = std::abs(work) <= sc.tol_accum * std::max(energy, sc.tol_exact * sc.force0 * amp);
-  bool const ok = finite_all && back && lossless && !slid;
+  bool const zero_force = peak <= sc.tol_exact * sc.force0;
+  bool const ok = finite_all && back && lossless && (sc.frictionless ? zero_force : !slid);
   rep.add("stick_is_reversible", ok,
-          concat("cycle of +-", amp, std::isfinite(sc.xi_cap) ? " (0.1 xi_cap)" : " (1e-3 ell)", ": ft_elastic ", start,
-                 " -> ", end, " (peak ", peak, "), loop work ", work, " vs elastic energy ", energy,
-                 slid ? "; slid during the cycle" : "", " (tolerance ", sc.tol_accum, ")"));
+          concat("cycle of +-", amp, finite_cap ? " (0.1 xi_cap)" : " (1e-3 ell)", ": ft_elastic ", start, " -> ", end,
+                 " (peak ", peak, "), loop work ", work, " vs elastic energy ", energy,
+                 sc.frictionless ? (zero_force ? "; mu = 0: no stick range, ft_elastic stays 0"
+                                               : "; mu = 0 but ft_elastic != 0 (expected 0: the cap is 0)")
+                 : slid          ? "; slid during the cycle"
+                                 : "",
+                 " (tolerance ", sc.tol_accum, ")"));
 }
 
 template <class Law>
@@ -371,6 +424,26 @@ void slide_saturates(Law const& law, scales const& sc, report& rep) {
     rep.add("slide_saturates", ok,
             ok ? concat("mu = inf: never slides; |ft_elastic| grows to ", prev, " = ", prev / sc.fn0,
                         " fn_elastic over a travel of ", sc.travel)
+               : why);
+    return;
+  }
+  if (sc.frictionless) {
+    // μ = 0: the cap is 0, so every moving step slides with ft_elastic = 0, at rest too, and after a reversal.
+    bool ok = true;
+    std::string why;
+    double worst = 0;
+    for (std::size_t s = 0; s < n + 13; ++s) {
+      double const vt = s < n ? v : s < n + 3 ? 0.0 : -0.1 * v;
+      auto const r = call(law, p, {sc.area0, sc.ell, 0, vt, sc.dt}, sc.mass, h);
+      worst = std::max(worst, std::abs(r.ft_elastic));
+      if (ok && !(std::abs(r.ft_elastic) <= sc.tol_exact * sc.force0))
+        ok = false, why = concat("mu = 0: ft_elastic = ", r.ft_elastic, " at step ", s, ", expected 0 (the cap is 0)");
+      if (ok && vt != 0 && !r.sliding)
+        ok = false, why = concat("mu = 0: sliding == false at step ", s, " while v_t = ", vt, " (the cap is 0)");
+    }
+    rep.add("slide_saturates", ok,
+            ok ? concat("mu = 0: slides at every moving step, max |ft_elastic| = ", worst, " over a push of ",
+                        sc.travel, ", a hold and a reversal")
                : why);
     return;
   }
@@ -617,20 +690,73 @@ double measure_restitution(Law const& law, scales const& sc, double gamma_n, std
   return 0;  // never separated (over-damped)
 }
 
+/// Restitution of the head-on collision of a linear spring kn and a dashpot γn·m whose total is clipped at zero,
+/// fn = max(kn·δ + γn·m·δ', 0) (the common "no attraction" dashpot). In units ω0 = √(kn/m) = 1, v0 = 1 the motion
+/// is δ'' = −(δ + 2ζδ') until g = δ + 2ζδ' reaches 0 during the rebound; from there the force stays 0 (δ' is
+/// constant and negative, so g only decreases), the bodies fly apart and e = −δ'(t*). RK4 with 1e-4/max(1, ζ) per
+/// unit time and the root of g bisected within its step: e to ~1e-13 (the closed form for ζ < 1/√2, with
+/// tan(ωd t*) = −2ζ√(1 − ζ²)/(1 − 2ζ²), agrees to 1e-13: tests/unit/contact/contact_law_conformance_test.cpp).
+/// Unlike the unclipped law, an over-damped clipped contact still separates (e > 0 for every finite ζ).
+inline double clipped_dashpot_restitution(double zeta) {
+  if (!(zeta > 0)) return 1;
+  auto rk4 = [zeta](double& x, double& v, double h) {
+    auto acc = [zeta](double xx, double vv) { return -(xx + 2 * zeta * vv); };
+    double const k1x = v, k1v = acc(x, v);
+    double const k2x = v + 0.5 * h * k1v, k2v = acc(x + 0.5 * h * k1x, v + 0.5 * h * k1v);
+    double const k3x = v + 0.5 * h * k2v, k3v = acc(x + 0.5 * h * k2x, v + 0.5 * h * k2v);
+    double const k4x = v + h * k3v, k4v = acc(x + h * k3x, v + h * k3v);
+    x += h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
+    v += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+  };
+  double const h = 1e-4 / std::max(1.0, zeta);
+  double x = 0, v = 1;
+  for (long s = 0; s < 100000000; ++s) {
+    double xn = x, vn = v;
+    rk4(xn, vn, h);
+    if (xn + 2 * zeta * vn < 0) {
+      double lo = 0, hi = h;
+      for (int it = 0; it < 60; ++it) {
+        double const mid = 0.5 * (lo + hi);
+        double xm = x, vm = v;
+        rk4(xm, vm, mid);
+        (xm + 2 * zeta * vm < 0 ? hi : lo) = mid;
+      }
+      rk4(x, v, hi);
+      return -v;
+    }
+    x = xn;
+    v = vn;
+  }
+  return 0;
+}
+
 template <class Law>
 void restitution_matches(Law const& law, scales const& sc, contact_law_options const& o, report& rep) {
+  // Without options.restitution the expected e is that of a linear spring kn and dashpot γn·m (docs/model.md
+  // §1.4), in one of its two readings, chosen by what the law does in this very collision: if fn ever goes
+  // negative the dashpot is unclipped (the library's viscous_damping) and e = exp(−ζπ/√(1−ζ²)) (0 for ζ ≥ 1);
+  // if fn never does (while a linear dashpot would have pulled), the law clips fn = max(fn_e + fn_v, 0) and e is
+  // the clipped law's (clipped_dashpot_restitution). A law matching neither fails, whichever is picked.
   double const w0 = std::sqrt(sc.kn / sc.mass);
   double const zeta = o.gamma_n / (2 * w0);
-  double const expected = std::isnan(o.restitution)
-                              ? (zeta < 1 ? std::exp(-zeta * 3.14159265358979323846 / std::sqrt(1 - zeta * zeta)) : 0.0)
-                              : o.restitution;
-  double const e = measure_restitution(law, sc, o.gamma_n);
+  std::vector<record> trace;
+  double const e = measure_restitution(law, sc, o.gamma_n, &trace);
+  double min_fn = std::numeric_limits<double>::infinity();
+  for (auto const& r : trace) min_fn = std::min(min_fn, r.fn);
+  bool const clipped = std::isnan(o.restitution) && zeta > 0 && min_fn >= 0;
+  double const expected = !std::isnan(o.restitution) ? o.restitution
+                          : clipped                  ? clipped_dashpot_restitution(zeta)
+                          : zeta < 1 ? std::exp(-zeta * 3.14159265358979323846 / std::sqrt(1 - zeta * zeta))
+                                     : 0.0;
   bool const ok = std::abs(e - expected) <= o.restitution_tolerance;
   rep.add("restitution_matches", ok,
           concat("head-on collision of two squares: e = ", e, ", expected ", expected,
-                 std::isnan(o.restitution) ? concat(" (linear spring-dashpot, damping ratio ", zeta, ")")
-                                           : std::string(" (given)"),
-                 ", tolerance ", o.restitution_tolerance));
+                 !std::isnan(o.restitution) ? std::string(" (given)")
+                 : clipped ? concat(" (linear spring, dashpot clipped at fn = 0 since min fn = ", min_fn,
+                                    " >= 0; damping ratio ", zeta, ")")
+                           : concat(" (linear spring-dashpot, unclipped since min fn = ", min_fn, "; damping ratio ",
+                                    zeta, ")"),
+                 ", |difference| ", std::abs(e - expected), ", tolerance ", o.restitution_tolerance));
 }
 
 inline bool bitwise_equal(std::vector<record> const& a, std::vector<record> const& b) {
@@ -749,12 +875,17 @@ report check_contact_law(Law const& law, contact_law_options const& options = {}
     rep.add("models_concept", false, polygrain::detail::concat("the law threw on the reference contact: ", e.what()));
     return rep;
   }
-  rep.add(
-      "models_concept", true,
-      polygrain::detail::concat("check_contact_law<L>() compiles; cohesive = ", traits::cohesive,
-                                ", has_friction = ", traits::has_friction, ", history ",
-                                std::is_empty_v<typename Law::history_type> ? 0 : sizeof(typename Law::history_type),
-                                " bytes; measured fn_elastic = ", sc.fn0, ", kt = ", sc.kt, " at depth 0.01 ell"));
+  // The static_assert above already stops a law that does not model ContactLaw; the entry records the same test
+  // as a value (is_contact_law_v) rather than a constant, and how the law takes its history.
+  constexpr bool models = contact::is_contact_law_v<Law>;
+  constexpr bool read_only = kit::history_by_value_or_const_ref<Law>::value;
+  rep.add("models_concept", models,
+          polygrain::detail::concat(
+              "is_contact_law_v<L> = ", models, "; cohesive = ", traits::cohesive,
+              ", has_friction = ", traits::has_friction, ", history ",
+              std::is_empty_v<typename Law::history_type> ? 0 : sizeof(typename Law::history_type), " bytes",
+              read_only ? " taken by value or const& (allowed; the law cannot update it)" : " taken by reference",
+              "; measured fn_elastic = ", sc.fn0, ", kt = ", sc.kt, " at depth 0.01 ell"));
   if (traits::cohesive)
     rep.add_skipped("no_force_when_separated", "cohesive law (contact_law_traits)");
   else

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "polygrain/core/body_store.hpp"
@@ -41,12 +42,17 @@ struct integrator_options {
   /// Errors below roundoff_factor · ε · n are roundoff, not truncation, and are not used for the order.
   /// With float, use coarser runs (e.g. coarsest_steps = 16, refinements = 3) so that errors stay above it.
   double roundoff_factor = 100;
-  /// Run energy_drift as a requirement (for symplectic methods); otherwise it only reports the drift.
+  /// The method is symplectic: energy_drift then also requires that the energy error does not grow over the run
+  /// (the bounded oscillation of a symplectic method), on top of what it requires of every integrator.
   bool symplectic = false;
   long energy_steps = 10000;
-  double energy_omega_dt = 0.05;   ///< ω_max · dt of the energy run
-  double energy_tolerance = 0.05;  ///< allowed max |E − E0| / E0
-  double drift_ratio = 1.5;        ///< allowed max deviation over the 2nd half / max over the 1st half
+  double energy_omega_dt = 0.05;  ///< ω_max · dt of the energy run (and half of it for the energy order)
+  /// Allowed max |E − E(t_ref)| / E(t_ref) over the energy run. Measured with the defaults: symplectic Euler
+  /// 0.027 (the largest), velocity Verlet 4.6e-4, gear<3> 1.8e-3, gear<4…6> ≤ 1.3e-5; explicit Euler 3.6e10.
+  double energy_tolerance = 0.05;
+  /// symplectic: allowed max deviation over the 2nd half / max over the 1st half. Measured 1.00 for symplectic
+  /// Euler and velocity Verlet (1.02 in float); Gear's linear drift gives 2.0, explicit Euler 2.6e5.
+  double drift_ratio = 1.5;
   /// Steps of the fixed-body run.
   long fixed_body_steps = 1000;
 };
@@ -204,7 +210,12 @@ report check_integrator(I const& integrator, integrator_options const& options =
   scene.zeta = options.zeta;
   double const eps = std::numeric_limits<S>::epsilon();
 
-  r.add("models_concept", true, "integrate::check_integrator<I>() holds (checked at compile time)");
+  // The static_assert above stops a type that does not model Integrator; the entry records the concept's value.
+  constexpr bool models = integrate::is_integrator_v<I>;
+  r.add("models_concept", models,
+        concat("integrate::is_integrator_v<I> = ", models, " (check_integrator<I>() passed at compile time); order ",
+               I::order, ", per_body_type ",
+               std::is_empty_v<typename I::per_body_type> ? 0 : sizeof(typename I::per_body_type), " bytes"));
 
   // --- convergence_order: error at final_time for n, 2n, 4n … steps; order from the finest pair above roundoff.
   {
@@ -290,7 +301,9 @@ report check_integrator(I const& integrator, integrator_options const& options =
     double const dx = std::abs(double(b.x[2].x()) - (double(initial.x[2].x()) + t * double(initial.v[2].x())));
     double const dy = std::abs(double(b.x[2].y()) - (double(initial.x[2].y()) + t * double(initial.v[2].y())));
     double const dth = std::abs(double(b.theta[2]) - (double(initial.theta[2]) + t * double(initial.omega[2])));
-    double const tol = 10 * eps * double(n) * 8;  // |x| + t|v| ≤ 8 in this scene
+    // n additions of dt·v to |x| + t|v| ≤ 8: at most ε·n·8 of round-off. Measured 2.2e-13 for every library
+    // integrator in double (n = 1000, so 8× below this; the factor was 10, i.e. 80× looser than measured).
+    double const tol = eps * double(n) * 8;
     bool const pos_ok = dx <= tol && dy <= tol && dth <= tol;
     r.add("fixed_bodies", rest_ok && vel_ok && pos_ok,
           concat("resting body ", rest_ok ? "untouched" : "MOVED", "; moving body: v, omega ",
@@ -308,34 +321,63 @@ report check_integrator(I const& integrator, integrator_options const& options =
     r.add("determinism", ok, ok ? "two identical runs are bitwise equal" : "two identical runs DIFFER");
   }
 
-  // --- energy_drift: undamped oscillators, energy_steps steps at ω_max dt = energy_omega_dt.
+  // --- energy_drift: undamped oscillators, energy_steps steps at ω_max dt = energy_omega_dt, and the same time at
+  // half the step. The energy error is measured against the energy at 1 % of the run, after the start-up
+  // transient (a multi-value method started from unknown higher derivatives, as Gear is here, takes an O(dt²)
+  // energy offset in its first Q − 1 steps: that is convergence_order's business, not drift). Every integrator
+  // must keep that error small (≤ energy_tolerance) and shrink it at its declared order when dt halves (a
+  // symplectic method's bounded oscillation and a Gear method's secular drift both do: the drift of gear<Q> grows
+  // linearly in time with a rate ∝ dt^Q or faster); a symplectic one (options.symplectic) must also show no
+  // secular growth (max over the 2nd half ≤ drift_ratio × max over the 1st).
   {
     detail::oscillator_scene<S> undamped = scene;
     undamped.zeta = 0;
-    detail::engine_driver<I> drv(integrator, undamped);
+    struct drift_run {
+      double max = 0, first = 0, second = 0;
+    };
+    auto measure = [&](double dt, long n) {
+      detail::engine_driver<I> drv(integrator, undamped);
+      long const ref = std::max(n / 100, 1L);
+      drv.start(S(dt));
+      drift_run d;
+      double e_ref = 0;
+      for (long s = 0; s < n; ++s) {
+        drv.step(S(dt));
+        double const e = double(undamped.energy(drv.bodies));
+        if (s + 1 == ref) e_ref = e;
+        if (s + 1 <= ref) continue;
+        double const dev = std::abs(e - e_ref) / e_ref;
+        double& m = s < n / 2 ? d.first : d.second;
+        m = std::isfinite(dev) ? std::max(m, dev) : std::numeric_limits<double>::infinity();
+        d.max = std::max(d.max, m);
+      }
+      return d;
+    };
     double const dt = options.energy_omega_dt / 1.5;
     long const n = options.energy_steps;
-    drv.start(S(dt));
-    double const e0 = double(undamped.energy(drv.bodies));
-    double first = 0, second = 0;
-    for (long s = 0; s < n; ++s) {
-      drv.step(S(dt));
-      double const dev = std::abs(double(undamped.energy(drv.bodies)) - e0) / e0;
-      double& m = s < n / 2 ? first : second;
-      m = std::isfinite(dev) ? std::max(m, dev) : std::numeric_limits<double>::infinity();
-    }
-    bool const bounded =
-        std::max(first, second) <= options.energy_tolerance && second <= options.drift_ratio * first + 100 * eps;
-    std::string const numbers =
-        concat("max |E - E0|/E0 = ", detail::num(first), " (1st half), ", detail::num(second), " (2nd half) over ", n,
-               " steps at omega dt = ", detail::num(options.energy_omega_dt),
-               "; bounded needs <= ", detail::num(options.energy_tolerance),
-               " and 2nd <= ", detail::num(options.drift_ratio), " x 1st");
-    if (options.symplectic)
-      r.add("energy_drift", bounded, numbers);
+    drift_run const coarse = measure(dt, n), fine = measure(dt / 2, 2 * n);
+    bool const bounded = coarse.max <= options.energy_tolerance;
+    // Round-off in the energy accumulates like a random walk: below roundoff_factor·ε·√n the order is not assessed.
+    double const floor = options.roundoff_factor * eps * std::sqrt(double(2 * n));
+    bool const resolved = fine.max > floor && coarse.max > floor && std::isfinite(coarse.max);
+    double const p = resolved ? std::log2(coarse.max / fine.max) : std::numeric_limits<double>::quiet_NaN();
+    bool const order_ok = !resolved || p >= I::order - options.order_tolerance;
+    bool const no_growth = coarse.second <= options.drift_ratio * coarse.first + 100 * eps;
+    bool const ok = bounded && order_ok && (!options.symplectic || no_growth);
+    std::string msg = concat("max |E - E(t_ref)|/E(t_ref) = ", detail::num(coarse.max), " over ", n,
+                             " steps at omega dt = ", detail::num(options.energy_omega_dt), " (allowed ",
+                             detail::num(options.energy_tolerance), bounded ? "" : ": EXCEEDED", "), ",
+                             detail::num(fine.max), " at half the step: ");
+    if (resolved)
+      msg += concat("order ", detail::num(p), ", declared ", I::order, order_ok ? "" : ": TOO LOW");
     else
-      r.add("energy_drift", true,
-            concat("not required (options.symplectic = false), ", bounded ? "bounded" : "drifts", ": ", numbers));
+      msg += concat("at round-off (", detail::num(floor), "), order not assessed");
+    msg += concat("; 2nd half / 1st half = ", detail::num(coarse.second / coarse.first),
+                  options.symplectic ? (no_growth ? " (symplectic: no secular growth)"
+                                                  : concat(" (symplectic: SECULAR GROWTH, allowed ",
+                                                           detail::num(options.drift_ratio), ")"))
+                                     : " (not symplectic: growth allowed)");
+    r.add("energy_drift", ok, msg);
   }
   return r;
 }

@@ -1,12 +1,17 @@
 // SPDX-License-Identifier: MIT
-// The contact-law conformance kit: the library's laws pass (paper's law, frictionless, Calvetti mode, float and
-// double, dimensionless and SI parameters), and for every check a deliberately broken law is rejected by that
-// check, by name. The broken laws are built from custom parts, which also shows how a user extends a law.
-// (models_concept has no runtime counterpart: its broken laws are the compile-fail tests in tests/compile_fail.)
+// The contact-law conformance kit: the library's laws pass (paper's law, frictionless, Calvetti mode, μ = 0, float
+// and double, dimensionless and SI parameters), so do valid laws written differently (a clipped "no attraction"
+// dashpot, a history taken by value or const&), and for every check a deliberately broken law is rejected. Each
+// broken-law test names the complete set of checks that fail, so a check that starts or stops firing on a law it
+// was not written for shows up. The broken laws are built from custom parts, which also shows how a user extends
+// a law. (models_concept has no runtime counterpart: its broken laws are the compile-fail tests in
+// tests/compile_fail.)
 #include "polygrain/testing/contact_law_conformance.hpp"
 
 #include <cmath>
+#include <initializer_list>
 #include <limits>
+#include <set>
 #include <string>
 
 #include "catch.hpp"
@@ -261,6 +266,65 @@ struct throwing {  // refuses short contact lines
   }
 };
 
+struct lying_slider {  // caps and reports ft_elastic, but applies twice the cap while sliding (coulomb_bound)
+  using scalar_type = double;
+  struct history_type {
+    double xi = 0;
+  };
+  pc::contact_force<double> operator()(pc::contact_geometry<double> const& g, pc::contact_kinematics<double> const& k,
+                                       history_type& h, double dt) const {
+    pc::contact_force<double> f;
+    f.fn_elastic = kn * g.area / g.length;
+    h.xi += k.vt * dt;
+    f.sliding = cap(h.xi, f.fn_elastic);
+    f.ft_elastic = kt * h.xi;
+    f.fn = f.fn_elastic + gamma_n * k.m_eff * k.vn;
+    f.ft = (f.sliding ? 2 * f.ft_elastic : f.ft_elastic) + gamma_t * k.m_eff * k.vt;
+    return f;
+  }
+};
+
+struct clipped_dashpot {  // valid: the common "no attraction" normal law fn = max(fn_elastic + fn_viscous, 0)
+  using scalar_type = double;
+  double damping = gamma_n;
+  struct history_type {
+    double xi = 0;
+  };
+  pc::contact_force<double> operator()(pc::contact_geometry<double> const& g, pc::contact_kinematics<double> const& k,
+                                       history_type& h, double dt) const {
+    pc::contact_force<double> f;
+    f.fn_elastic = kn * g.area / g.length;
+    h.xi += k.vt * dt;
+    f.sliding = cap(h.xi, f.fn_elastic);
+    f.ft_elastic = kt * h.xi;
+    f.fn = std::max(f.fn_elastic + damping * k.m_eff * k.vn, 0.0);
+    f.ft = f.ft_elastic + gamma_t * k.m_eff * k.vt;
+    return f;
+  }
+};
+
+// Valid, stateless laws that take their (empty) history by const& and by value: the contract allows both
+// (docs/concepts/contact_law.md, "Valid expressions"); a law that takes it so simply cannot update it.
+struct const_ref_history {
+  using scalar_type = double;
+  using history_type = pc::empty_history;
+  pc::contact_force<double> operator()(pc::contact_geometry<double> const& g, pc::contact_kinematics<double> const& k,
+                                       history_type const&, double) const {
+    pc::contact_force<double> f;
+    f.fn_elastic = kn * g.area / g.length;
+    f.fn = f.fn_elastic + gamma_n * k.m_eff * k.vn;
+    return f;
+  }
+};
+struct by_value_history {
+  using scalar_type = double;
+  using history_type = pc::empty_history;
+  pc::contact_force<double> operator()(pc::contact_geometry<double> const& g, pc::contact_kinematics<double> const& k,
+                                       history_type, double) const {
+    return const_ref_history{}(g, k, history_type{}, 0);
+  }
+};
+
 template <class S>
 pc::overlap_area_normal<S> normal() {
   return pc::overlap_area_normal<S>(S(kn));
@@ -274,18 +338,35 @@ pc::viscous_damping<S> damping() {
   return pc::viscous_damping<S>(S(gamma_n), S(gamma_t));
 }
 
+std::set<std::string> failing(pt::report const& r) {
+  std::set<std::string> names;
+  for (auto const& e : r.entries())
+    if (!e.passed) names.insert(e.name);
+  return names;
+}
+
+/// The law is rejected, and exactly the checks in `expected` fail (all 13 are run; the others pass or are skipped).
 template <class Law>
-void expect_rejected(Law const& law, pt::contact_law_options const& o, std::string const& check) {
+void expect_failing(Law const& law, pt::contact_law_options const& o, std::initializer_list<char const*> expected) {
   auto const r = pt::check_contact_law(law, o);
   INFO(r.summary());
   CHECK_FALSE(r);
-  auto const* e = r.find(check);
-  REQUIRE(e != nullptr);
-  CHECK_FALSE(e->passed);
-  CHECK_THAT(r.summary(), Contains("FAIL " + check));
+  CHECK(r.size() == 13);
+  std::set<std::string> const want(expected.begin(), expected.end());
+  CHECK(failing(r) == want);
+  for (auto const& name : want) CHECK_THAT(r.summary(), Contains("FAIL " + name));
 }
 
 }  // namespace
+
+// The stateless laws above have no tangential spring.
+template <>
+struct pc::contact_law_traits<const_ref_history> {
+  static constexpr bool cohesive = false;
+  static constexpr bool has_friction = false;
+};
+template <>
+struct pc::contact_law_traits<by_value_history> : pc::contact_law_traits<const_ref_history> {};
 
 TEMPLATE_TEST_CASE("contact: the conformance kit passes the paper's law", "[contact][conformance]", float, double) {
   using S = TestType;
@@ -354,6 +435,75 @@ TEST_CASE("contact: the conformance kit accepts a law written from scratch", "[c
   CHECK_THAT(r.find("scalar_generic")->message, Contains("skipped"));
 }
 
+TEMPLATE_TEST_CASE("contact: the conformance kit passes a valid law with mu = 0", "[contact][conformance]", float,
+                   double) {
+  // μ = 0 is a frictionless contact with a (useless) tangential spring: there is no stick range, every tangential
+  // motion slides and ft_elastic stays 0; the tangential dashpot still acts.
+  using S = TestType;
+  auto const law = pc::make_paper_law(S(kn), S(kt), S(0), S(gamma_n), S(gamma_t));
+  auto o = options();
+  o.mu = 0;
+  auto const r = pt::check_contact_law(law, o);
+  INFO(r.summary());
+  CHECK(r);
+  CHECK(r.failures() == 0);
+  CHECK_THAT(r.find("stick_is_reversible")->message, Contains("mu = 0: no stick range"));
+  CHECK_THAT(r.find("slide_saturates")->message, Contains("mu = 0: slides at every moving step"));
+  CHECK_THAT(r.find("coulomb_bound")->message, Contains("mu = 0"));
+}
+
+TEST_CASE("contact: the conformance kit passes a clipped ('no attraction') dashpot", "[contact][conformance]") {
+  // fn = max(fn_elastic + γn m v_n, 0) rebounds harder than the unclipped dashpot: ζ = 0.106 gives e = 0.731662
+  // (clipped, closed form) instead of 0.715262; the kit's collision measured 0.731679 and 0.715277 (1.7e-5 and
+  // 1.5e-5 above, against restitution_tolerance).
+  auto const r = pt::check_contact_law(clipped_dashpot{}, options());
+  INFO(r.summary());
+  CHECK(r);
+  CHECK(failing(r).empty());
+  CHECK_THAT(r.find("restitution_matches")->message, Contains("clipped at fn = 0"));
+  // The unclipped reference law is recognised as such.
+  auto const rp = pt::check_contact_law(pc::make_paper_law(kn, kt, mu, gamma_n, gamma_t), options());
+  CHECK_THAT(rp.find("restitution_matches")->message, Contains("unclipped"));
+  // Over-damped (ζ = 1.5): the unclipped law never separates (e = 0), the clipped one does.
+  auto o = options();
+  o.gamma_n = 3 * std::sqrt(kn / o.mass);
+  clipped_dashpot strong;
+  strong.damping = o.gamma_n;
+  auto const rs = pt::check_contact_law(strong, o);
+  INFO(rs.summary());
+  CHECK(rs);
+  CHECK_THAT(rs.find("restitution_matches")->message, Contains("clipped at fn = 0"));
+  auto const ru = pt::check_contact_law(pc::make_paper_law(kn, kt, mu, o.gamma_n, gamma_t), o);
+  INFO(ru.summary());
+  CHECK(ru);
+  CHECK_THAT(ru.find("restitution_matches")->message, Contains("e = 0, expected 0"));
+}
+
+TEST_CASE("contact: the clipped-dashpot restitution agrees with its closed form", "[contact][conformance]") {
+  // For ζ < 1/√2 the clipping starts at ωd t* = atan2(2ζ√(1−ζ²), −(1 − 2ζ²)) and e = −δ'(t*)/v0. Measured
+  // difference of the kit's RK4 value: ≤ 8.7e-15 over these ζ; required: 1e-13 (10× margin).
+  for (double z : {0.05, 0.106066017177982, 0.2, 0.4, 0.6}) {
+    CAPTURE(z);
+    double const wd = std::sqrt(1 - z * z);
+    double const t = std::atan2(2 * z * wd, -(1 - 2 * z * z)) / wd;
+    double const e = -std::exp(-z * t) * (std::cos(wd * t) - z / wd * std::sin(wd * t));
+    CHECK(std::abs(pt::detail::contact_kit::clipped_dashpot_restitution(z) - e) <= 1e-13);
+  }
+  CHECK(pt::detail::contact_kit::clipped_dashpot_restitution(0) == 1);
+}
+
+TEST_CASE("contact: the conformance kit accepts a history taken by const& or by value", "[contact][conformance]") {
+  static_assert(pc::is_contact_law_v<const_ref_history> && pc::is_contact_law_v<by_value_history>);
+  for (auto const& r :
+       {pt::check_contact_law(const_ref_history{}, options()), pt::check_contact_law(by_value_history{}, options())}) {
+    INFO(r.summary());
+    CHECK(r);
+    CHECK_THAT(r.find("models_concept")->message, Contains("taken by value or const&"));
+  }
+  CHECK_THAT(pt::check_contact_law(monolithic{}, options()).find("models_concept")->message,
+             Contains("taken by reference"));
+}
+
 TEST_CASE("contact: the conformance kit validates its options", "[contact][conformance]") {
   auto const law = pc::make_paper_law(kn, kt, mu, gamma_n, gamma_t);
   auto o = options();
@@ -373,30 +523,43 @@ TEST_CASE("contact: the conformance kit validates its options", "[contact][confo
 TEST_CASE("contact: kit rejects a force that survives A -> 0", "[contact][conformance]") {
   pc::composite_law<preloaded_normal<double>, pc::cundall_strack<double>, pc::viscous_damping<double>> const law(
       {}, tangential<double>(), damping<double>());
-  expect_rejected(law, options(), "no_force_when_separated");
+  // The pre-load also pushes during the whole collision, so the rebound is off too.
+  expect_failing(law, options(), {"no_force_when_separated", "restitution_matches"});
 }
 
 TEST_CASE("contact: kit rejects an attractive normal force", "[contact][conformance]") {
   pc::composite_law<attractive_normal<double>, pc::cundall_strack<double>, pc::viscous_damping<double>> const law(
       {}, tangential<double>(), damping<double>());
-  expect_rejected(law, options(), "repulsive_under_compression");
+  // An attracting "spring" also leaves a zero Coulomb cap (no stick, no saturation) and no rebound.
+  expect_failing(law, options(),
+                 {"repulsive_under_compression", "stick_is_reversible", "slide_saturates", "restitution_matches"});
 }
 
 TEST_CASE("contact: kit rejects a tangential spring without the Coulomb cap", "[contact][conformance]") {
   auto const law = pc::make_no_slip(pc::make_paper_law(kn, kt, mu, gamma_n, gamma_t));  // declared μ = 0.5
-  expect_rejected(law, options(), "coulomb_bound");
+  // Without the cap it never slides either.
+  expect_failing(law, options(), {"coulomb_bound", "slide_saturates"});
+}
+
+TEST_CASE("contact: kit rejects a law that under-reports its tangential force", "[contact][conformance]") {
+  // ft_elastic is capped and reported, but ft = 2 ft_elastic + dashpot while sliding: the applied force exceeds
+  // μ fn_elastic + |dashpot| by μ fn_elastic (0.005 here, against a tolerance of 1e-6 relative).
+  expect_failing(lying_slider{}, options(), {"coulomb_bound"});
+  CHECK_THAT(pt::check_contact_law(lying_slider{}, options()).find("coulomb_bound")->message,
+             Contains("ft - ft_elastic is not viscous"));
 }
 
 TEST_CASE("contact: kit rejects a creeping (hysteretic) stick", "[contact][conformance]") {
   pc::composite_law<pc::overlap_area_normal<double>, creeping_spring<double>, pc::viscous_damping<double>> const law(
       normal<double>(), {}, damping<double>());
-  expect_rejected(law, options(), "stick_is_reversible");
+  // The creep also lets the force leave the cap while the contact is held at rest.
+  expect_failing(law, options(), {"stick_is_reversible", "slide_saturates"});
 }
 
 TEST_CASE("contact: kit rejects the literal Theta-gate that never re-sticks", "[contact][conformance]") {
   pc::composite_law<pc::overlap_area_normal<double>, theta_gate_spring<double>, pc::viscous_damping<double>> const law(
       normal<double>(), {}, damping<double>());
-  expect_rejected(law, options(), "slide_saturates");
+  expect_failing(law, options(), {"slide_saturates"});
   auto const r = pt::check_contact_law(law, options());
   CHECK_THAT(r.find("slide_saturates")->message, Contains("re-stick"));
   CHECK(r.find("coulomb_bound")->passed);  // its output is capped: only the reversal exposes it
@@ -405,32 +568,34 @@ TEST_CASE("contact: kit rejects the literal Theta-gate that never re-sticks", "[
 TEST_CASE("contact: kit rejects a law that never reports sliding", "[contact][conformance]") {
   pc::composite_law<pc::overlap_area_normal<double>, silent_slider<double>, pc::viscous_damping<double>> const law(
       normal<double>(), {}, damping<double>());
-  expect_rejected(law, options(), "slide_saturates");
+  expect_failing(law, options(), {"slide_saturates"});
   CHECK_THAT(pt::check_contact_law(law, options()).find("slide_saturates")->message, Contains("sliding == false"));
 }
 
 TEST_CASE("contact: kit rejects a law whose declared friction coefficient is wrong", "[contact][conformance]") {
   auto const law = pc::make_paper_law(kn, kt, 0.3, gamma_n, gamma_t);  // options say μ = 0.5
-  expect_rejected(law, options(), "slide_saturates");
+  expect_failing(law, options(), {"slide_saturates"});
 }
 
 TEST_CASE("contact: kit rejects a no-slip law that still slides", "[contact][conformance]") {
   auto const law = pc::make_paper_law(kn, kt, 1.0, gamma_n, gamma_t);  // claims μ = ∞, caps at μ = 1
   auto o = options();
   o.mu = std::numeric_limits<double>::infinity();
-  expect_rejected(law, o, "slide_saturates");
+  expect_failing(law, o, {"slide_saturates"});
 }
 
 TEST_CASE("contact: kit rejects a pre-stressed fresh history", "[contact][conformance]") {
   pc::composite_law<pc::overlap_area_normal<double>, prestressed_spring<double>, pc::viscous_damping<double>> const law(
       normal<double>(), {}, damping<double>());
-  expect_rejected(law, options(), "fresh_history_is_neutral");
+  // The kit measures kt on a fresh contact: the pre-stress makes it 1000x too stiff, so the sliding script
+  // (built from that kt) does not reach the cap where the kit expects it.
+  expect_failing(law, options(), {"fresh_history_is_neutral", "slide_saturates"});
 }
 
 TEST_CASE("contact: kit rejects a frame-dependent history without a swap rule", "[contact][conformance]") {
   pc::composite_law<pc::overlap_area_normal<double>, world_vector_spring<double>, pc::viscous_damping<double>> const
       law(normal<double>(), {}, damping<double>());
-  expect_rejected(law, options(), "pair_swap_antisymmetry");
+  expect_failing(law, options(), {"pair_swap_antisymmetry"});
   auto const r = pt::check_contact_law(law, options());
   CHECK(r.find("frame_independence")->passed);  // a rigid rotation alone does not expose it
   CHECK_THAT(r.find("pair_swap_antisymmetry")->message, Contains("history carried across the swap"));
@@ -439,35 +604,39 @@ TEST_CASE("contact: kit rejects a frame-dependent history without a swap rule", 
 TEST_CASE("contact: kit rejects a stiffness tied to the world axes", "[contact][conformance]") {
   pc::composite_law<anisotropic_normal<double>, pc::cundall_strack<double>, pc::viscous_damping<double>> const law(
       {}, tangential<double>(), damping<double>());
-  expect_rejected(law, options(), "frame_independence");
+  // The head-on collision has n̂ along the tilted base axis: there the stiffness is not kn, so e is off too.
+  expect_failing(law, options(), {"frame_independence", "restitution_matches"});
 }
 
 TEST_CASE("contact: kit rejects a force that jumps at a 2 -> 4 crossing transition", "[contact][conformance]") {
   pc::composite_law<finite_difference_normal<double>, pc::cundall_strack<double>, pc::viscous_damping<double>> const
       law({}, tangential<double>(), damping<double>());
-  expect_rejected(law, options(), "transition_continuity");
+  // Its finite-difference dashpot (10 kn per unit of depth change) also damps the collision.
+  expect_failing(law, options(), {"transition_continuity", "restitution_matches"});
 }
 
 TEST_CASE("contact: kit rejects damping that forgets the effective mass", "[contact][conformance]") {
   pc::composite_law<pc::overlap_area_normal<double>, pc::cundall_strack<double>, massless_damping<double>> const law(
       normal<double>(), tangential<double>(), {});
-  expect_rejected(law, options(), "restitution_matches");
+  expect_failing(law, options(), {"restitution_matches"});
   // and a correct law checked against the wrong declared damping
   auto o = options();
   o.gamma_n = 2 * gamma_n;
-  expect_rejected(pc::make_paper_law(kn, kt, mu, gamma_n, gamma_t), o, "restitution_matches");
+  expect_failing(pc::make_paper_law(kn, kt, mu, gamma_n, gamma_t), o, {"restitution_matches"});
 }
 
 TEST_CASE("contact: kit rejects a law with hidden state", "[contact][conformance]") {
   pc::composite_law<pc::overlap_area_normal<double>, pc::cundall_strack<double>, hidden_state_damping<double>> const
       law(normal<double>(), tangential<double>(), {});
-  expect_rejected(law, options(), "deterministic");
+  // Its counter grows between the reference run and the rotated or swapped copies (1e-15 per call, up to 1e-11
+  // in all): beyond the 1e-12 relative tolerance, so those comparisons see the hidden state too.
+  expect_failing(law, options(), {"deterministic", "frame_independence", "pair_swap_antisymmetry"});
 }
 
 TEST_CASE("contact: kit rejects a law that loses precision in float", "[contact][conformance]") {
   pc::composite_law<absolute_offset_normal<double>, pc::cundall_strack<double>, pc::viscous_damping<double>> const law(
       {}, tangential<double>(), damping<double>());
-  expect_rejected(law, options(), "scalar_generic");
+  expect_failing(law, options(), {"scalar_generic"});
 }
 
 TEST_CASE("contact: kit reports a throwing law as a failed check", "[contact][conformance]") {

@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: MIT
 // The integrator conformance kit: every library integrator passes it, and deliberately broken integrators are
-// rejected by the check that targets their defect (and only by the checks that should see it). Also the
-// generic report type shared by all kits.
+// rejected by the check that targets their defect; each test names the complete set of failing checks, so a
+// check that starts or stops firing where it should not shows up. Also the generic report type shared by all
+// kits.
 #include "polygrain/testing/integrator_conformance.hpp"
 
 #include <cmath>
 #include <cstdint>
+#include <set>
+#include <string>
 #include <vector>
 
 #include "catch.hpp"
@@ -21,10 +24,13 @@ using bodies_t = polygrain::body_store<double>;
 
 namespace {
 
-bool passed(pt::report const& r, char const* check) {
-  auto const* e = r.find(check);
-  return e != nullptr && e->passed;
+std::set<std::string> failing(pt::report const& r) {
+  std::set<std::string> names;
+  for (auto const& e : r.entries())
+    if (!e.passed) names.insert(e.name);
+  return names;
 }
+using names = std::set<std::string>;
 
 // --- broken integrators -------------------------------------------------------------------------------------
 
@@ -102,10 +108,16 @@ TEST_CASE("integrator kit: the library's integrators conform", "[integrate][conf
   auto const r_g5 = pt::check_integrator(pi::gear5<>{});
   auto const r_g5d = pt::check_integrator(pi::gear5<>{}, damped);
   auto const r_g6 = pt::check_integrator(pi::gear<6>{});
-  for (auto const* r : {&r_euler, &r_vv, &r_vvp, &r_euler_damped, &r_g3, &r_g4, &r_g5, &r_g5d, &r_g6}) {
+  auto const r_g3v = pt::check_integrator(pi::gear<3>{});
+  auto const r_g6p = pt::check_integrator(pi::gear<6, double, P::positions>{});
+  for (auto const* r : {&r_euler, &r_vv, &r_vvp, &r_euler_damped, &r_g3, &r_g4, &r_g5, &r_g5d, &r_g6, &r_g3v, &r_g6p}) {
     INFO(r->summary());
     CHECK(*r);
     CHECK(r->size() == 6);
+    CHECK_THAT(r->find("models_concept")->message, Catch::Matchers::Contains("is_integrator_v<I> = 1"));
+    // The energy error is resolved above round-off for every library integrator in double, so its order is
+    // checked, not skipped.
+    CHECK_THAT(r->find("energy_drift")->message, Catch::Matchers::Contains("order "));
   }
 }
 
@@ -115,8 +127,7 @@ TEST_CASE("integrator kit: the textbook velocity Verlet is first order under dam
   auto const r = pt::check_integrator(pi::velocity_verlet<>{}, damped);
   INFO(r.summary());
   CHECK_FALSE(r);
-  CHECK_FALSE(passed(r, "convergence_order"));
-  CHECK(r.failures() == 1);
+  CHECK(failing(r) == names{"convergence_order"});  // the energy run is undamped: second order there
 }
 
 TEST_CASE("integrator kit: float models pass with options suited to single precision", "[integrate][conformance]") {
@@ -134,10 +145,8 @@ TEST_CASE("integrator kit: float models pass with options suited to single preci
   opt.symplectic = false;
   auto const r_g = pt::check_integrator(pi::gear5<float>{}, opt);
   INFO(r_g.summary());
-  CHECK(r_g.failures() <= 1);
-  CHECK(passed(r_g, "fixed_bodies"));
-  CHECK(passed(r_g, "determinism"));
-  CHECK(passed(r_g, "variable_step"));
+  CHECK(failing(r_g) == names{"convergence_order"});
+  CHECK_THAT(r_g.find("energy_drift")->message, Catch::Matchers::Contains("at round-off"));
 }
 
 TEST_CASE("integrator kit: rejects broken integrators with the check that targets the defect",
@@ -148,42 +157,45 @@ TEST_CASE("integrator kit: rejects broken integrators with the check that target
     auto const r = pt::check_integrator(claims_second_order{}, opt);
     INFO(r.summary());
     CHECK_FALSE(r);
-    CHECK_FALSE(passed(r, "convergence_order"));
-    CHECK(r.failures() == 1);
+    // Its energy error, too, only halves with dt (order 1.00, declared 2).
+    CHECK(failing(r) == names{"convergence_order", "energy_drift"});
     CHECK_THAT(r.find("convergence_order")->message, Catch::Matchers::Contains("declared 2"));
+    CHECK_THAT(r.find("energy_drift")->message, Catch::Matchers::Contains("TOO LOW"));
   }
   SECTION("a method that moves fixed bodies") {
     auto const r = pt::check_integrator(moves_fixed_bodies{}, opt);
     INFO(r.summary());
-    CHECK_FALSE(passed(r, "fixed_bodies"));
-    CHECK(passed(r, "convergence_order"));
-    CHECK(r.failures() == 1);
+    CHECK(failing(r) == names{"fixed_bodies"});
   }
   SECTION("a method that ignores rotation") {
     auto const r = pt::check_integrator(ignores_rotation{}, opt);
     INFO(r.summary());
-    CHECK_FALSE(passed(r, "convergence_order"));
+    // The prescribed spin of the fixed body is lost too.
+    CHECK(failing(r) == names{"convergence_order", "fixed_bodies"});
     CHECK_THAT(r.find("convergence_order")->message, Catch::Matchers::Contains("theta"));
   }
   SECTION("explicit Euler flagged symplectic") {
     auto const r = pt::check_integrator(explicit_euler{}, opt);
     INFO(r.summary());
-    CHECK_FALSE(passed(r, "energy_drift"));
-    CHECK(passed(r, "convergence_order"));
-    CHECK(passed(r, "fixed_bodies"));
+    CHECK(failing(r) == names{"energy_drift"});
+  }
+  SECTION("explicit Euler, not flagged symplectic: its energy still explodes") {
+    // The energy check applies to every integrator: explicit Euler is first order over the short convergence
+    // runs, but its energy grows by a factor 1 + (ω dt)² per step (3.6e10 over the energy run).
+    auto const r = pt::check_integrator(explicit_euler{});
+    INFO(r.summary());
+    CHECK(failing(r) == names{"energy_drift"});
+    CHECK_THAT(r.find("energy_drift")->message, Catch::Matchers::Contains("EXCEEDED"));
   }
   SECTION("a non-deterministic method") {
     auto const r = pt::check_integrator(nondeterministic{}, opt);
     INFO(r.summary());
-    CHECK_FALSE(passed(r, "determinism"));
-    CHECK(r.failures() == 1);
+    CHECK(failing(r) == names{"determinism"});
   }
   SECTION("Gear that forgets to rescale on a change of dt") {
     auto const r = pt::check_integrator(gear_without_rescaling{});
     INFO(r.summary());
-    CHECK_FALSE(passed(r, "variable_step"));
-    CHECK_FALSE(passed(r, "convergence_order"));  // the geometric start changes dt, too
-    CHECK(passed(r, "fixed_bodies"));
+    CHECK(failing(r) == names{"variable_step", "convergence_order"});  // the geometric start changes dt, too
   }
 }
 
