@@ -65,6 +65,7 @@ struct result {
   int n = 0;
   std::size_t bodies = 0, steps = 0, contacts = 0, candidates = 0, rebuilds = 0;
   double total_ns = 0;  ///< per particle-step, whole step()
+  double unguarded_ns = 0;  ///< the same with the blow-up guard switched off
   // Per particle-step, each stage timed on its own on the state reached by the run.
   double world_ns = 0, broad_filter_ns = 0, broad_rebuild_ns = 0, narrow_ns = 0, law_ns = 0, table_ns = 0,
          integrator_ns = 0;
@@ -77,14 +78,19 @@ struct result {
 result measure(int n, std::size_t steps, int repeats) {
   result res;
   res.n = n;
-  double const dt = 0.004;  // 200 steps from a fixed state: short enough to stay bounded; the cost per step does not depend on dt
+  // 200 steps from a fixed state at dt = 0.002 t_s (below the measured limits of such packings, 0.0025–0.0034:
+  // docs/integrators.md); the cost per step does not depend on dt.
+  double const dt = 0.002;
   sim_t start(compressed_packing(n, 1), unit_paper_law());
   start.run(dt, 5);  // warm-up: initialisation, first broad-phase build
   // Every repeat restarts from the same compressed state: a free packing relaxes, and a longer run would
-  // measure a looser packing with fewer contacts.
+  // measure a looser packing with fewer contacts. The guard's cost: the same run with the blow-up guard
+  // switched off, interleaved repeat by repeat.
   sim_t sim = start;
   res.bodies = sim.size();
-  double best = 1e300;
+  engine::blow_up_guard_options<double> off;
+  off.enabled = false;
+  double best = 1e300, best_off = 1e300;
   for (int r = 0; r < repeats; ++r) {
     sim = start;
     std::size_t const rebuilds0 = sim.broad_phase().rebuild_count();
@@ -92,9 +98,15 @@ result measure(int n, std::size_t steps, int repeats) {
     sim.run(dt, steps);
     best = std::min(best, seconds_since(t0));
     res.rebuilds += sim.broad_phase().rebuild_count() - rebuilds0;
+    sim_t unguarded = start;
+    unguarded.set_blow_up_guard(off);
+    auto const t1 = std::chrono::steady_clock::now();
+    unguarded.run(dt, steps);
+    best_off = std::min(best_off, seconds_since(t1));
   }
   res.steps = steps * std::size_t(repeats);
   res.total_ns = best * 1e9 / (double(steps) * double(res.bodies));
+  res.unguarded_ns = best_off * 1e9 / (double(steps) * double(res.bodies));
   res.contacts = sim.contacts().size();
 
   // ---- the stages, on a copy of the run's state
@@ -198,13 +210,13 @@ int main(int argc, char** argv) {
   std::vector<result> results;
   for (int n : sizes) {
     std::size_t const bodies = std::size_t(n) * std::size_t(n);
-    // 200 steps (0.8 t_s: the packing stays compressed), best of several repeats (more for the small samples).
+    // 200 steps (0.4 t_s: the packing stays compressed), best of several repeats (more for the small samples).
     std::size_t const steps = quick ? 50 : 200;
     int const repeats = quick ? 1 : std::max(3, int(2e5 / double(bodies)));
     results.push_back(measure(n, steps, repeats));
     std::fprintf(stderr, "measured %d x %d\n", n, n);
   }
-  std::printf("simulation<paper_law, gear5>, dense Voronoi packing shrunk by 0.5 %%, dt = 0.004 t_s, one thread\n\n");
+  std::printf("simulation<paper_law, gear5>, dense Voronoi packing shrunk by 0.5 %%, dt = 0.002 t_s, one thread\n\n");
   std::printf("%-9s %7s %6s %9s %9s %8s %13s %12s\n", "sample", "N", "timed", "contacts", "contact/N", "cand/N",
               "ns/part-step", "part-steps/s");
   for (auto const& r : results)
@@ -226,6 +238,10 @@ int main(int argc, char** argv) {
   for (auto const& r : results)
     std::printf("  %dx%d: %zu broad-phase rebuilds in %zu timed steps; narrow phase %.1f ns per candidate pair\n", r.n,
                 r.n, r.rebuilds, r.steps, r.narrow_ns * double(r.bodies) / double(std::max<std::size_t>(r.candidates, 1)));
+  std::printf("\nthe blow-up guard: step() with it / without it (same process, interleaved repeats)\n");
+  for (auto const& r : results)
+    std::printf("  %dx%d: %.1f / %.1f ns per particle-step = %.4f\n", r.n, r.n, r.total_ns, r.unguarded_ns,
+                r.total_ns / r.unguarded_ns);
   std::printf("\ncost per particle-step relative to N = %zu:\n", results.front().bodies);
   for (auto const& r : results)
     std::printf("  N = %6zu: %.2f\n", r.bodies, r.total_ns / results.front().total_ns);

@@ -50,7 +50,7 @@ double run_and_watch(Sim& sim, S dt, double t_end) {
 }
 
 // At dt_recommended the packing relaxes: the guard books a loss in every window and the mechanical energy
-// ends below its start. At 2.5 × dt_critical (above every measured limit: 0.54–1.16 × dt_critical) the
+// ends below its start. At 2.5 × dt_critical (above every measured limit: 0.53–1.00 × dt_critical) the
 // guard stops the run with the named error.
 template <class I>
 void ladder(char const* name) {

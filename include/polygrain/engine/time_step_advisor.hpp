@@ -65,7 +65,7 @@ void check_rates(contact_rates<S> const& rates, S coordination) {
 }
 
 /// dt_recommended / dt_critical for the network estimate: the worst measured ratio of the largest dt stable
-/// for 40 t_s to the network's limit at t = 0 was 0.54 (21 cases, docs/integrators.md); 0.5 is below all.
+/// for 40 t_s to the network's limit at t = 0 was 0.53 (21 cases, docs/integrators.md); 0.5 is below all, by 6 % in the worst case.
 inline constexpr double network_safety = 0.5;
 
 template <class Integrator, class S>
@@ -103,7 +103,7 @@ struct contact_lever {
 ///
 /// This is the limit of the network as it is now, not a bound for the whole run: contacts that close later
 /// (compression, rearrangement) raise the rates. Measured on 6 packings and 3 integrators, the largest dt
-/// stable for 40 t_s is 0.54–1.16 × this estimate (docs/integrators.md, "The time-step advisor"):
+/// stable for 40 t_s is 0.53–1.00 × this estimate (docs/integrators.md, "The time-step advisor"):
 /// dt_recommended is half of it, and the blow-up guard (engine/blow_up_guard.hpp) catches what the network
 /// does later.
 template <class Integrator, class S>
