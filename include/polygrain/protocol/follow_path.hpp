@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <cstdint>
 
 #include "polygrain/core/error.hpp"
@@ -18,7 +19,10 @@ template <class Sim, class S, class Observer>
 std::uint64_t follow_path(Sim& sim, stress_path<S> const& path, S dt, Observer&& observer) {
   if (!(dt > 0) || !std::isfinite(dt))
     throw invalid_argument(polygrain::detail::concat("follow_path: dt must be finite and > 0, got ", dt));
-  auto const n = std::uint64_t(std::ceil(path.duration() / dt - S(1e-9)));
+  // duration/dt is an integer count up to the round-off of the division: a few ulps of the quotient, not an
+  // absolute 1e-9 (which is below float's ulp already at 10⁷ steps and wastes a step there).
+  S const steps = path.duration() / dt;
+  auto const n = std::uint64_t(std::ceil(steps - 4 * std::numeric_limits<S>::epsilon() * steps));
   for (std::uint64_t k = 1; k <= n; ++k) {
     auto const s = k == n ? path.to() : path.at(S(k) * dt);
     sim.boundary().set_stress(s.sigma1, s.sigma3);
