@@ -36,17 +36,25 @@ double mechanical_energy(Sim const& sim) {
   return e;
 }
 
-// Runs for t_end at dt and returns the worst energy gain the guard booked (after its first window).
-template <class Sim, class S>
-double run_and_watch(Sim& sim, S dt, double t_end) {
+// Runs for t_end at dt_recommended: the guard must book a loss in every energy window (after its first), and
+// the mechanical energy must end below half its start. Returns the advice.
+template <class Sim>
+auto check_relaxes(Sim& sim, double t_end) {
+  auto const advice = sim.advise_time_step(engine::rates_of(sim.law()));
+  auto const dt = advice.dt_recommended;
+  sim.step(dt);
+  double const e0 = mechanical_energy(sim);
   double worst = -INFINITY;
   auto const first = sim.guard().options().window + 1;
   auto const steps = std::uint64_t(std::ceil(t_end / double(dt)));
-  for (std::uint64_t k = 1; k <= steps; ++k) {
+  for (std::uint64_t k = 2; k <= steps; ++k) {
     sim.step(dt);
     if (k >= first) worst = std::max(worst, double(sim.guard().last_energy_gain()));
   }
-  return worst;
+  CAPTURE(advice.summary(), worst, e0, mechanical_energy(sim));
+  CHECK(worst < 0);
+  CHECK(mechanical_energy(sim) < 0.5 * e0);
+  return advice;
 }
 
 // At dt_recommended the packing relaxes: the guard books a loss in every window and the mechanical energy
@@ -55,14 +63,9 @@ double run_and_watch(Sim& sim, S dt, double t_end) {
 template <class I>
 void ladder(char const* name) {
   using sim_type = engine::simulation<contact::paper_law<double>, I>;
+  CAPTURE(name);
   sim_type stable(busy_packing<double>(2), unit_paper_law<double>());
-  auto const advice = stable.advise_time_step(engine::rates_of(stable.law()));
-  stable.step(advice.dt_recommended);
-  double const e0 = mechanical_energy(stable);
-  double const worst = run_and_watch(stable, advice.dt_recommended, 4.0);
-  CAPTURE(name, advice.summary(), worst, e0, mechanical_energy(stable));
-  CHECK(worst < 0);
-  CHECK(mechanical_energy(stable) < 0.5 * e0);
+  auto const advice = check_relaxes(stable, 4.0);
   sim_type wild(busy_packing<double>(2), unit_paper_law<double>());
   REQUIRE_THROWS_AS(wild.run(2.5 * advice.dt_critical, 4000), polygrain::numerical_error);
   sim_type again(busy_packing<double>(2), unit_paper_law<double>());
@@ -181,13 +184,7 @@ TEST_CASE("extremes: kt/kn from 1e-3 to 1: the advisor's dt is stable and the pa
     CAPTURE(ratio);
     engine::simulation<contact::paper_law<double>, integrate::gear5<double>> sim(busy_packing<double>(5),
                                                                                 unit_paper_law<double>(0.25, ratio));
-    auto const advice = sim.advise_time_step(engine::rates_of(sim.law()));
-    sim.step(advice.dt_recommended);
-    double const e0 = mechanical_energy(sim);
-    double const worst = run_and_watch(sim, advice.dt_recommended, 3.0);
-    CAPTURE(advice.summary(), worst);
-    CHECK(worst < 0);
-    CHECK(mechanical_energy(sim) < 0.5 * e0);
+    check_relaxes(sim, 3.0);
   }
 }
 
@@ -195,13 +192,7 @@ TEST_CASE("extremes: float runs at dt_recommended like double, and is stopped by
           "[extremes][engine]") {
   engine::simulation<contact::paper_law<float>, integrate::gear5<float>> sim(busy_packing<float>(3),
                                                                             unit_paper_law<float>());
-  auto const advice = sim.advise_time_step(engine::rates_of(sim.law()));
-  sim.step(advice.dt_recommended);
-  double const e0 = mechanical_energy(sim);
-  double const worst = run_and_watch(sim, advice.dt_recommended, 3.0);
-  CAPTURE(advice.summary(), worst);
-  CHECK(worst < 0);
-  CHECK(mechanical_energy(sim) < 0.5 * e0);
+  auto const advice = check_relaxes(sim, 3.0);
   engine::simulation<contact::paper_law<float>, integrate::gear5<float>> wild(busy_packing<float>(3),
                                                                              unit_paper_law<float>());
   REQUIRE_THROWS_WITH(wild.run(2.5f * advice.dt_critical, 4000), Contains("blow-up at step"));

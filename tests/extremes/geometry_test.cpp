@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "catch.hpp"
+#include "support/reference_contact_line.hpp"
 #include "polygrain/contact/paper_law.hpp"
 #include "polygrain/engine/energy_ledger.hpp"
 #include "polygrain/engine/scene.hpp"
@@ -49,7 +50,7 @@ std::vector<lp> to_long(std::vector<vec2<S>> const& v) {
 }
 
 /// Sutherland–Hodgman: a clipped by every edge of b (both CCW convex), shoelace area and centroid relative to
-/// the first vertex of the clip; crossings by segment–segment intersection ordered along ∂a.
+/// the first vertex of the clip; the contact line from tests/support/reference_contact_line.hpp.
 reference reference_overlap(std::vector<lp> const& a, std::vector<lp> const& b) {
   reference r;
   std::vector<lp> poly = a, next;
@@ -88,36 +89,9 @@ reference reference_overlap(std::vector<lp> const& a, std::vector<lp> const& b) 
   long double const half_tr = (ixx + iyy) / 2, half_diff = (ixx - iyy) / 2;
   r.principal_length = std::sqrt(12 * (half_tr + std::sqrt(half_diff * half_diff + ixy * ixy)) / r.area);
 
-  struct hit {
-    std::size_t edge;
-    long double t;
-    bool entry;
-    lp p;
-  };
-  std::vector<hit> hits;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    lp const a0 = a[i], da = a[(i + 1) % a.size()] - a0;
-    for (std::size_t j = 0; j < b.size(); ++j) {
-      lp const b0 = b[j], db = b[(j + 1) % b.size()] - b0;
-      long double const den = cross2(da, db);
-      if (den == 0) continue;
-      long double const t = cross2(b0 - a0, db) / den, u = cross2(b0 - a0, da) / den;
-      if (t < 0 || t >= 1 || u < 0 || u >= 1) continue;
-      hits.push_back({i, t, den < 0, a0 + t * da});
-    }
-  }
-  std::sort(hits.begin(), hits.end(),
-            [](hit const& l, hit const& h) { return l.edge < h.edge || (l.edge == h.edge && l.t < h.t); });
-  r.crossings = hits.size();
-  std::size_t first = 0;
-  while (first < hits.size() && !hits[first].entry) ++first;
-  std::vector<lp> chords;
-  for (std::size_t k = 0; k + 1 < hits.size(); k += 2)
-    chords.push_back(hits[(first + k + 1) % hits.size()].p - hits[(first + k) % hits.size()].p);
-  std::size_t ref = 0;
-  for (std::size_t k = 1; k < chords.size(); ++k)
-    if (chords[k].squaredNorm() > chords[ref].squaredNorm()) ref = k;
-  for (auto const& c : chords) r.line += c.dot(chords[ref]) >= 0 ? c : lp(-c);
+  auto const line = polygrain_test::independent_contact_line(a, b);
+  r.crossings = line.crossings;
+  r.line = line.line;
   return r;
 }
 

@@ -80,13 +80,12 @@ class blow_up_guard {
     m_kinetic = m_hottest_energy = 0;
   }
 
-  /// One contact: depth A/L_c against the smaller bounding radius, its elastic energy and the power of its
+  /// One contact: its depth A/L_c over the smaller bounding radius, its elastic energy and the power of its
   /// force on the relative motion the law saw (force on i = −fn n̂ − ft t̂, relative velocity (vn, vt)).
-  void contact(S depth, S smaller_radius, S elastic_energy, S fn, S ft, S vn, S vt, std::uint32_t i,
-               std::uint32_t j) noexcept {
+  void contact(S depth_ratio, S elastic_energy, S fn, S ft, S vn, S vt, std::uint32_t i, std::uint32_t j) noexcept {
     m_elastic += elastic_energy;
     m_contact_power -= fn * vn + ft * vt;
-    S const ratio = depth / smaller_radius;
+    S const ratio = depth_ratio;
     if (ratio > m_deepest) {
       m_deepest = ratio;
       m_deep_i = i;

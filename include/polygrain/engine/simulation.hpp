@@ -81,11 +81,13 @@ class simulation {
                                                          " but the scene has ", m_shapes.size(), " shapes"));
     m_aux.resize(m_bodies.size());
     m_radius.resize(m_bodies.size());
+    m_inverse_radius.resize(m_bodies.size());
     m_offset.resize(m_bodies.size() + 1);
     m_offset[0] = 0;
     for (std::size_t i = 0; i < m_bodies.size(); ++i) {
       auto const& shape = m_shapes[m_bodies.shape[i]];
       m_radius[i] = shape.radius();
+      m_inverse_radius[i] = 1 / m_radius[i];
       m_offset[i + 1] = m_offset[i] + std::uint32_t(shape.size());
     }
     m_world.resize(m_offset.back());
@@ -429,7 +431,8 @@ class simulation {
         S const depth = g.length > 0 ? g.area / g.length : S(0);
         S const elastic = S(0.5) * std::max(r.force.fn_elastic, S(0)) * depth +
                           S(0.5) * r.force.ft_elastic * r.force.ft_elastic * m_inverse_kt;
-        m_guard.contact(depth, std::min(m_radius[i], m_radius[j]), elastic, r.force.fn, r.force.ft, k.vn, k.vt, i, j);
+        m_guard.contact(depth * std::max(m_inverse_radius[i], m_inverse_radius[j]), elastic, r.force.fn, r.force.ft,
+                        k.vn, k.vt, i, j);
       }
       point_type const F = -r.force.fn * g.normal - r.force.ft * g.tangent;
       m_bodies.f[i] += F;
@@ -477,13 +480,19 @@ class simulation {
   }
 
   void check_blow_up(S dt) {
+    // Below half the threshold the cheap bound (at most √2 too large) is exact enough: it cannot trip.
+    S const step_screen = m_guard.options().max_step_fraction / 2;
     for (std::size_t i = 0; i < m_bodies.size(); ++i) {
       bool const moves = m_bodies.inv_mass[i] > 0, turns = m_bodies.inv_inertia[i] > 0;
       if (!moves && !turns) continue;
-      S const v2 = moves ? m_bodies.v[i].squaredNorm() : S(0), w = turns ? m_bodies.omega[i] : S(0);
-      S const kinetic = S(0.5) * (m_bodies.mass[i] * v2 + m_bodies.inertia[i] * w * w);
-      S const r = m_radius[i];
-      m_guard.body(std::uint32_t(i), kinetic, (std::sqrt(v2) + std::abs(w) * r) * dt / r);
+      point_type const v = moves ? m_bodies.v[i] : point_type::Zero();
+      S const w = turns ? m_bodies.omega[i] : S(0);
+      S const kinetic = S(0.5) * (m_bodies.mass[i] * v.squaredNorm() + m_bodies.inertia[i] * w * w);
+      // Motion per step over the radius, (|v|/r + |ω|)·dt: bounded first with |v| ≤ |vx| + |vy|, so that the
+      // square root is taken only for the rare body near the threshold.
+      S const bound = ((std::abs(v.x()) + std::abs(v.y())) * m_inverse_radius[i] + std::abs(w)) * dt;
+      S const fraction = bound > step_screen ? (v.norm() * m_inverse_radius[i] + std::abs(w)) * dt : bound;
+      m_guard.body(std::uint32_t(i), kinetic, fraction);
     }
     auto const what = m_guard.end_step(dt);
     if (what.empty()) return;
@@ -517,7 +526,7 @@ class simulation {
   S m_inverse_kt = 0;  // 1/kt of the law for the guard's elastic energy, read each step (law() may change it)
 
   std::vector<typename Integrator::per_body_type> m_aux;
-  std::vector<S> m_radius;
+  std::vector<S> m_radius, m_inverse_radius;
   std::vector<std::uint32_t> m_offset;  // CSR: body i owns m_world[m_offset[i] .. m_offset[i+1])
   std::vector<point_type> m_world;
   std::vector<contact::pair_key> m_candidates, m_keys;
