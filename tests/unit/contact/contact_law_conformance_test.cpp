@@ -266,39 +266,21 @@ struct throwing {  // refuses short contact lines
   }
 };
 
-struct lying_slider {  // caps and reports ft_elastic, but applies twice the cap while sliding (coulomb_bound)
-  using scalar_type = double;
-  struct history_type {
-    double xi = 0;
-  };
+struct lying_slider : monolithic {  // caps and reports ft_elastic, but applies twice the cap while sliding (coulomb_bound)
   pc::contact_force<double> operator()(pc::contact_geometry<double> const& g, pc::contact_kinematics<double> const& k,
                                        history_type& h, double dt) const {
-    pc::contact_force<double> f;
-    f.fn_elastic = kn * g.area / g.length;
-    h.xi += k.vt * dt;
-    f.sliding = cap(h.xi, f.fn_elastic);
-    f.ft_elastic = kt * h.xi;
-    f.fn = f.fn_elastic + gamma_n * k.m_eff * k.vn;
-    f.ft = (f.sliding ? 2 * f.ft_elastic : f.ft_elastic) + gamma_t * k.m_eff * k.vt;
+    auto f = monolithic::operator()(g, k, h, dt);
+    if (f.sliding) f.ft += f.ft_elastic;
     return f;
   }
 };
 
-struct clipped_dashpot {  // valid: the common "no attraction" normal law fn = max(fn_elastic + fn_viscous, 0)
-  using scalar_type = double;
+struct clipped_dashpot : monolithic {  // valid: the common "no attraction" normal law fn = max(fn_elastic + fn_viscous, 0)
   double damping = gamma_n;
-  struct history_type {
-    double xi = 0;
-  };
   pc::contact_force<double> operator()(pc::contact_geometry<double> const& g, pc::contact_kinematics<double> const& k,
                                        history_type& h, double dt) const {
-    pc::contact_force<double> f;
-    f.fn_elastic = kn * g.area / g.length;
-    h.xi += k.vt * dt;
-    f.sliding = cap(h.xi, f.fn_elastic);
-    f.ft_elastic = kt * h.xi;
+    auto f = monolithic::operator()(g, k, h, dt);
     f.fn = std::max(f.fn_elastic + damping * k.m_eff * k.vn, 0.0);
-    f.ft = f.ft_elastic + gamma_t * k.m_eff * k.vt;
     return f;
   }
 };
