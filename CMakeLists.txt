@@ -1,5 +1,15 @@
 cmake_minimum_required(VERSION 3.21...3.25) # 3.21: PROJECT_IS_TOP_LEVEL
-project(polygrain VERSION 0.1.0
+# The version comes from the checked-in include/polygrain/version.hpp, its single source of truth.
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/include/polygrain/version.hpp _polygrain_version_lines
+     REGEX "^#define POLYGRAIN_VERSION_(MAJOR|MINOR|PATCH) +[0-9]+$")
+foreach(_part IN ITEMS MAJOR MINOR PATCH)
+  string(REGEX MATCH "POLYGRAIN_VERSION_${_part} +([0-9]+)" _match "${_polygrain_version_lines}")
+  if(NOT _match)
+    message(FATAL_ERROR "include/polygrain/version.hpp defines no POLYGRAIN_VERSION_${_part} <number>")
+  endif()
+  set(_polygrain_version_${_part} ${CMAKE_MATCH_1})
+endforeach()
+project(polygrain VERSION ${_polygrain_version_MAJOR}.${_polygrain_version_MINOR}.${_polygrain_version_PATCH}
         DESCRIPTION "2D discrete-element simulation of convex polygons and the micro-mechanics of their anisotropy"
         LANGUAGES CXX)
 if(POLICY CMP0167) # CMake >= 3.30: use BoostConfig, not FindBoost
@@ -20,13 +30,10 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE) # Eigen3::Eigen
 find_package(Boost 1.74 REQUIRED)           # Boost::headers (Geometry is header-only)
 find_package(Threads REQUIRED)              # Threads::Threads (the probes' thread pool)
 
-configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/polygrain/version.hpp @ONLY)
-
 add_library(polygrain INTERFACE)
 add_library(polygrain::polygrain ALIAS polygrain)
 target_include_directories(polygrain INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(polygrain INTERFACE cxx_std_17) # never warning flags on the exported target
 target_link_libraries(polygrain INTERFACE Eigen3::Eigen Boost::headers Threads::Threads)
@@ -51,8 +58,6 @@ endif()
 if(POLYGRAIN_INSTALL)
   set(POLYGRAIN_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/cmake/polygrain) # header-only: arch-independent share/
   install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-  install(FILES ${PROJECT_BINARY_DIR}/include/polygrain/version.hpp
-          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/polygrain)
   install(TARGETS polygrain EXPORT polygrainTargets)
   install(EXPORT polygrainTargets NAMESPACE polygrain:: DESTINATION ${POLYGRAIN_CMAKE_DIR})
   configure_package_config_file(cmake/polygrainConfig.cmake.in ${PROJECT_BINARY_DIR}/polygrainConfig.cmake

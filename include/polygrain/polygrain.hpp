@@ -2,7 +2,9 @@
 // polygrain: two-dimensional discrete-element simulation of convex polygons and the micro-mechanical
 // analysis of their anisotropy (Alonso-Marroquín, Luding, Herrmann). Umbrella header: includes every public
 // header except the Boost.Geometry reference (polygrain/geometry/boost_geometry*.hpp), which is heavy and
-// used only as an oracle and for generation.
+// used only as an oracle and for generation. It includes the testing kit (polygrain/testing/) too: it needs no
+// test framework and adds about 0.1 s to a 1.7 s parse. Works from a source checkout with `-I include`; the ctest
+// package.umbrella_complete fails when a public header is missing here.
 #pragma once
 
 #include "polygrain/version.hpp"
@@ -30,8 +32,11 @@
 #include "polygrain/contact/contact_geometry.hpp"
 #include "polygrain/contact/contact_kinematics.hpp"
 #include "polygrain/contact/contact_law.hpp"
+#include "polygrain/contact/contact_law_part.hpp"
 #include "polygrain/contact/contact_table.hpp"
 #include "polygrain/contact/cundall_strack.hpp"
+#include "polygrain/contact/empty_history.hpp"
+#include "polygrain/contact/friction_reading.hpp"
 #include "polygrain/contact/frictionless_law.hpp"
 #include "polygrain/contact/overlap_area_normal.hpp"
 #include "polygrain/contact/paper_law.hpp"
@@ -65,10 +70,13 @@
 #include "polygrain/boundary/biaxial_walls.hpp"
 #include "polygrain/boundary/stress_contour.hpp"
 #include "polygrain/boundary/stress_contour_options.hpp"
+#include "polygrain/boundary/stress_resolution.hpp"
 #include "polygrain/boundary/wall_control.hpp"
 #include "polygrain/boundary/wall_side.hpp"
+#include "polygrain/engine/blow_up_guard.hpp"
 #include "polygrain/engine/checkpoint.hpp"
 #include "polygrain/engine/contact_record.hpp"
+#include "polygrain/engine/energy_ledger.hpp"
 #include "polygrain/engine/scene.hpp"
 #include "polygrain/engine/simulation.hpp"
 #include "polygrain/engine/state_hash.hpp"
@@ -93,3 +101,8 @@
 #include "polygrain/io/csv_writer.hpp"
 #include "polygrain/io/json_writer.hpp"
 #include "polygrain/io/progress_meter.hpp"
+#include "polygrain/io/vtk_writer.hpp"
+
+#include "polygrain/testing/contact_law_conformance.hpp"
+#include "polygrain/testing/integrator_conformance.hpp"
+#include "polygrain/testing/report.hpp"

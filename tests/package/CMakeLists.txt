@@ -43,3 +43,25 @@ add_test(NAME package.readme_snippet
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DREADME=${PROJECT_SOURCE_DIR}/README.md
                  -DREQUIRED=tests/package/find_package/main.cpp,tests/package/find_package/CMakeLists.txt
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_snippet.cmake)
+
+# A source checkout works without CMake: the umbrella header and the README example compile with only -I include.
+get_target_property(_eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+list(GET _eigen_include 0 _eigen_include)
+set(_std 17)
+if(CMAKE_CXX_STANDARD)
+  set(_std ${CMAKE_CXX_STANDARD})
+endif()
+add_test(NAME package.checkout
+         COMMAND ${CMAKE_COMMAND} -DCOMPILER=${CMAKE_CXX_COMPILER} -DSTD=${_std} -DROOT=${PROJECT_SOURCE_DIR}
+                 -DEIGEN_INCLUDE=${_eigen_include} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/checkout
+                 -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_checkout_build.cmake)
+
+# The umbrella header includes every public header; the fixture proves that the check can fail and what it says.
+set(_umbrella_check ${CMAKE_CURRENT_SOURCE_DIR}/check_umbrella.cmake)
+add_test(NAME package.umbrella_complete
+         COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include -P ${_umbrella_check})
+add_test(NAME package.umbrella_catches_missing
+         COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/fixtures/umbrella_missing/include
+                 -P ${_umbrella_check})
+set_tests_properties(package.umbrella_catches_missing PROPERTIES PASS_REGULAR_EXPRESSION
+  "missing from the umbrella header: polygrain/core/b.hpp.*includes polygrain/core/gone.hpp, which does not exist.*2 public headers checked, 2 errors")
