@@ -79,6 +79,7 @@
 #include "polygrain/engine/energy_ledger.hpp"
 #include "polygrain/engine/scene.hpp"
 #include "polygrain/engine/simulation.hpp"
+#include "polygrain/engine/simulation_state.hpp"
 #include "polygrain/engine/state_hash.hpp"
 #include "polygrain/engine/time_step_advisor.hpp"
 #include "polygrain/integrate/stability_limits.hpp"

@@ -3,10 +3,13 @@
 // of uniform density placed at the polygons' centroids, at rest.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
 #include "polygrain/core/body_store.hpp"
+#include "polygrain/core/error.hpp"
+#include "polygrain/detail/format.hpp"
 #include "polygrain/geometry/polygon.hpp"
 
 namespace polygrain::engine {
@@ -17,9 +20,13 @@ struct scene {
   body_store<S> bodies;
 };
 
-/// One body per polygon, shape k for body k, density rho (kg/m³, per unit thickness: mass ρA in kg/m).
+/// One body per polygon, shape k for body k, density rho (kg/m³, per unit thickness: mass ρA in kg/m). Throws
+/// invalid_argument naming make_scene and the value unless rho is finite and > 0.
 template <class S>
 scene<S> make_scene(std::vector<geometry::polygon<S>> polygons, S rho) {
+  // Checked here, not left to polygon::mass_properties_for: a bad density is the caller's argument, not a bad polygon.
+  if (!(rho > 0) || !std::isfinite(rho))
+    throw invalid_argument(polygrain::detail::concat("make_scene: the density rho must be finite and > 0, got ", rho));
   scene<S> sc;
   sc.shapes = std::move(polygons);
   for (std::size_t k = 0; k < sc.shapes.size(); ++k) {

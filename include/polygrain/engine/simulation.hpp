@@ -5,11 +5,9 @@
 // independent clone (the load–unload probes of the paper rely on this).
 #pragma once
 
-#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
-#include <cstring>
 #include <limits>
 #include <istream>
 #include <ostream>
@@ -27,10 +25,11 @@
 #include "polygrain/core/error.hpp"
 #include "polygrain/detail/format.hpp"
 #include "polygrain/engine/blow_up_guard.hpp"
+#include "polygrain/engine/checkpoint.hpp"
 #include "polygrain/engine/contact_record.hpp"
-#include "polygrain/engine/detail/binary_io.hpp"
 #include "polygrain/engine/detail/boundary_hooks.hpp"
 #include "polygrain/engine/scene.hpp"
+#include "polygrain/engine/simulation_state.hpp"
 #include "polygrain/engine/time_step_advisor.hpp"
 #include "polygrain/geometry/convex_clipper.hpp"
 #include "polygrain/geometry/polygon.hpp"
@@ -189,118 +188,35 @@ class simulation {
   /// Auxiliary integrator state (for checkpoints).
   std::vector<typename Integrator::per_body_type> const& integrator_state() const noexcept { return m_aux; }
 
-  /// Format version of save(); load() refuses other versions.
-  static constexpr std::uint32_t checkpoint_version = 1;
+  /// The dynamic state (engine/simulation_state.hpp) by value: what a checkpoint holds. Not the shapes, the
+  /// policies or the caches, which restore() rebuilds.
+  using state_type = simulation_state<S, history_type, typename Integrator::per_body_type>;
+  state_type state() const { return {m_time, m_steps, m_initialized, m_gravity, m_bodies, m_aux, m_table}; }
 
-  /// Writes the complete dynamic state: time, step count, every body column, the integrator's auxiliary
-  /// state, the contact keys and histories, gravity, and a checksum. Not the shapes or the policies: a
-  /// checkpoint is loaded into a simulation built from the same scene and policies, after which the run
-  /// continues bitwise identically to one never interrupted.
-  void save(std::ostream& os) const {
-    using aux_type = typename Integrator::per_body_type;
-    static_assert(std::is_trivially_copyable_v<aux_type>,
-                  "simulation::save: the integrator's per_body_type must be trivially copyable to be saved");
-    detail::binary_writer w(os);
-    w.bytes(checkpoint_magic, sizeof checkpoint_magic);
-    w.value(checkpoint_version);
-    w.value(std::uint32_t(sizeof(S)));
-    w.value(std::uint32_t(sizeof(history_type)));
-    w.value(std::uint32_t(sizeof(aux_type)));
-    w.value(std::uint64_t(m_bodies.size()));
-    w.value(std::uint64_t(m_world.size()));
-    w.value(m_time);
-    w.value(m_steps);
-    w.value(std::uint8_t(m_initialized));
-    w.value(std::uint8_t(m_gravity.has_value()));
-    point_type const g = m_gravity.value_or(point_type::Zero());
-    w.value(g.x());
-    w.value(g.y());
-    save_column(w, m_bodies.x);
-    w.array(m_bodies.theta);
-    save_column(w, m_bodies.v);
-    w.array(m_bodies.omega);
-    save_column(w, m_bodies.f);
-    w.array(m_bodies.tau);
-    w.array(m_bodies.mass);
-    w.array(m_bodies.inertia);
-    w.array(m_bodies.inv_mass);
-    w.array(m_bodies.inv_inertia);
-    w.array(m_aux);
-    w.array(m_table.keys());
-    w.array(m_table.histories());
-    std::uint64_t const sum = w.checksum();
-    w.value(sum);
-  }
-
-  /// Restores a state written by save(). Throws io_error naming `name` for a truncated or corrupt stream, a
-  /// foreign file, another format version, or a state that does not fit this simulation (scalar type, law,
-  /// integrator, number of bodies or vertices). On error the simulation is unchanged.
-  void load(std::istream& is, std::string const& name = "checkpoint") {
-    using aux_type = typename Integrator::per_body_type;
-    detail::binary_reader r(is, name);
-    char magic[sizeof checkpoint_magic];
-    r.bytes(magic, sizeof magic);
-    if (std::memcmp(magic, checkpoint_magic, sizeof magic) != 0)
-      throw io_error(name + ": not a polygrain checkpoint (bad magic bytes)");
-    auto const version = r.value<std::uint32_t>();
-    if (version != checkpoint_version)
-      throw io_error(polygrain::detail::concat(name, ": checkpoint format version ", version,
-                                               ", this build reads version ", checkpoint_version));
-    auto const s_size = r.value<std::uint32_t>(), h_size = r.value<std::uint32_t>(), a_size = r.value<std::uint32_t>();
-    if (s_size != sizeof(S) || h_size != sizeof(history_type) || a_size != sizeof(aux_type))
-      throw io_error(polygrain::detail::concat(name, ": written with scalar/history/integrator sizes ", s_size, "/",
-                                               h_size, "/", a_size, " bytes, this simulation has ", sizeof(S), "/",
-                                               sizeof(history_type), "/", sizeof(aux_type)));
-    auto const n = r.value<std::uint64_t>(), nv = r.value<std::uint64_t>();
-    if (n != m_bodies.size() || nv != m_world.size())
-      throw io_error(polygrain::detail::concat(name, ": holds ", n, " bodies with ", nv,
-                                               " vertices, this simulation has ", m_bodies.size(), " with ",
-                                               m_world.size()));
-    body_store<S> b = m_bodies;
-    S const time = r.template value<S>();
-    auto const steps = r.template value<std::uint64_t>();
-    bool const initialized = r.template value<std::uint8_t>() != 0;
-    bool const has_gravity = r.template value<std::uint8_t>() != 0;
-    S const gx = r.template value<S>(), gy = r.template value<S>();
-    point_type const gravity(gx, gy);
-    load_column(r, b.x, n);
-    b.theta = r.template array<S>(n);
-    load_column(r, b.v, n);
-    b.omega = r.template array<S>(n);
-    load_column(r, b.f, n);
-    b.tau = r.template array<S>(n);
-    b.mass = r.template array<S>(n);
-    b.inertia = r.template array<S>(n);
-    b.inv_mass = r.template array<S>(n);
-    b.inv_inertia = r.template array<S>(n);
-    auto aux = r.template array<aux_type>(n);
-    std::uint64_t const max_contacts = n * (n - 1) / 2 + 1;
-    auto keys = r.template array<contact::pair_key>(max_contacts);
-    auto histories = r.template array<history_type>(max_contacts);
-    std::uint64_t const expected = r.checksum();
-    if (r.template value<std::uint64_t>() != expected) throw io_error(name + ": corrupt (checksum mismatch)");
-    for (auto const* column : {&b.theta, &b.omega, &b.tau, &b.mass, &b.inertia, &b.inv_mass, &b.inv_inertia})
-      if (column->size() != n) throw io_error(name + ": corrupt (a body column has the wrong length)");
-    if (aux.size() != n) throw io_error(name + ": corrupt (integrator state of the wrong length)");
-    contact::contact_table<history_type> table;
-    try {
-      table.restore(std::move(keys), std::move(histories));
-    } catch (error const& e) {
-      throw io_error(name + ": corrupt contact table (" + e.what() + ")");
-    }
-    // Everything read and checked: commit.
-    m_bodies = std::move(b);
-    m_aux = std::move(aux);
-    m_table = std::move(table);
-    m_time = time;
-    m_steps = steps;
-    m_initialized = initialized;
-    m_gravity = has_gravity ? std::optional<point_type>(gravity) : std::nullopt;
+  /// Replaces the dynamic state by `st`, typically state() of this simulation or of a clone taken earlier. The
+  /// next step continues exactly as from the moment st was taken. Throws invalid_argument, with the simulation
+  /// unchanged, when st does not fit: another number of bodies, a column or the integrator state of another
+  /// length, another shape for a body, a contact naming a body that does not exist.
+  void restore(state_type st) {
+    check_fits(st);
+    m_bodies = std::move(st.bodies);
+    m_aux = std::move(st.integrator_state);
+    m_table = std::move(st.contacts);
+    m_time = st.time;
+    m_steps = st.steps;
+    m_initialized = st.initialized;
+    m_gravity = st.gravity;
     m_contacts.clear();
     m_guard.restart();
     invalidate_broad_phase();
     update_world_vertices();
   }
+
+  /// The checkpoint of this state on `os` (engine::write_checkpoint; format in docs/engine.md).
+  void save(std::ostream& os) const { write_checkpoint(os, *this); }
+  /// Restores a checkpoint written by save() (engine::read_checkpoint): io_error naming `name` if it is
+  /// truncated, corrupt, foreign, or written by another scalar type, law, integrator or scene.
+  void load(std::istream& is, std::string const& name = "checkpoint") { read_checkpoint(is, *this, name); }
 
  private:
   template <class T, class = void>
@@ -322,18 +238,25 @@ class simulation {
     }
   }
 
-  static constexpr char checkpoint_magic[8] = {'P', 'G', 'R', 'N', 'C', 'K', 'P', 'T'};
-
-  static void save_column(detail::binary_writer& w, std::vector<point_type> const& c) {
-    std::vector<std::array<S, 2>> flat(c.size());
-    for (std::size_t i = 0; i < c.size(); ++i) flat[i] = {c[i].x(), c[i].y()};
-    w.array(flat);
-  }
-  static void load_column(detail::binary_reader& r, std::vector<point_type>& c, std::uint64_t n) {
-    auto const flat = r.template array<std::array<S, 2>>(n);
-    if (flat.size() != n) throw io_error(r.what() + ": corrupt (a body column has the wrong length)");
-    c.resize(flat.size());
-    for (std::size_t i = 0; i < flat.size(); ++i) c[i] = point_type(flat[i][0], flat[i][1]);
+  void check_fits(state_type const& st) const {
+    auto const& b = st.bodies;
+    std::size_t const n = m_bodies.size();
+    auto fail = [](auto const&... what) {
+      throw invalid_argument(polygrain::detail::concat("simulation::restore: ", what...));
+    };
+    if (b.size() != n) fail("the state has ", b.size(), " bodies, this simulation ", n);
+    for (std::size_t const len : {b.theta.size(), b.v.size(), b.omega.size(), b.f.size(), b.tau.size(),
+                                  b.mass.size(), b.inertia.size(), b.inv_mass.size(), b.inv_inertia.size(),
+                                  b.shape.size()})
+      if (len != n) fail("a body column of the state has ", len, " entries for ", n, " bodies");
+    for (std::size_t i = 0; i < n; ++i)
+      if (b.shape[i] != m_bodies.shape[i])
+        fail("body ", i, " has shape ", b.shape[i], " in the state, ", m_bodies.shape[i], " here");
+    if (st.integrator_state.size() != n)
+      fail("the integrator state has ", st.integrator_state.size(), " entries for ", n, " bodies");
+    for (auto const key : st.contacts.keys())
+      if (contact::second_of(key) >= n)
+        fail("a contact names body ", contact::second_of(key), " of ", n);
   }
 
   void check_time_step(S dt) {

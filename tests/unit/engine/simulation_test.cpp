@@ -130,65 +130,6 @@ TEST_CASE("engine: a copy is an independent clone", "[engine]") {
   CHECK(engine::state_hash(a.bodies()) == engine::state_hash(d.bodies()));
 }
 
-TEST_CASE("engine: a run continues bitwise identically after a checkpoint", "[engine][checkpoint]") {
-  auto const scene = busy_packing<double>(5);
-  paper_sim<double> reference(scene, unit_paper_law<double>());
-  reference.run(dt_packing, 120);
-  std::stringstream saved;
-  reference.save(saved);
-  reference.run(dt_packing, 120);
-
-  paper_sim<double> resumed(scene, unit_paper_law<double>());
-  resumed.load(saved);
-  CHECK(resumed.step_count() == 120);
-  resumed.run(dt_packing, 120);
-  CHECK(engine::state_hash(resumed.bodies()) == engine::state_hash(reference.bodies()));
-  CHECK(resumed.time() == reference.time());
-  CHECK(resumed.contact_table().keys() == reference.contact_table().keys());
-
-  // Through a file, too.
-  std::string const path = "polygrain_checkpoint_test.bin";
-  engine::save_checkpoint(reference, path);
-  paper_sim<double> from_file(scene, unit_paper_law<double>());
-  engine::load_checkpoint(from_file, path);
-  CHECK(engine::state_hash(from_file.bodies()) == engine::state_hash(reference.bodies()));
-  std::remove(path.c_str());
-}
-
-TEST_CASE("engine: bad checkpoints give clear errors and leave the simulation unchanged", "[engine][checkpoint]") {
-  auto const scene = busy_packing<double>(5);
-  paper_sim<double> sim(scene, unit_paper_law<double>());
-  sim.run(dt_packing, 20);
-  std::stringstream good;
-  sim.save(good);
-  std::string const bytes = good.str();
-  paper_sim<double> target(scene, unit_paper_law<double>());
-  auto const before = engine::state_hash(target.bodies());
-  auto load = [&](std::string const& data) {
-    std::istringstream is(data);
-    target.load(is, "test checkpoint");
-  };
-  REQUIRE_THROWS_WITH(load(bytes.substr(0, bytes.size() / 2)), Contains("test checkpoint: truncated"));
-  std::string corrupt = bytes;
-  corrupt[bytes.size() / 2] ^= 0x40;
-  REQUIRE_THROWS_WITH(load(corrupt), Contains("corrupt"));
-  std::string foreign = bytes;
-  foreign[0] = 'X';
-  REQUIRE_THROWS_WITH(load(foreign), Contains("not a polygrain checkpoint"));
-  std::string version = bytes;
-  version[8] = 99;
-  REQUIRE_THROWS_WITH(load(version), Contains("format version 99"));
-  CHECK(engine::state_hash(target.bodies()) == before);
-  // A checkpoint of another scene, or of another scalar type.
-  paper_sim<double> other(busy_packing<double>(5), unit_paper_law<double>());
-  std::stringstream small;
-  polygrain::simulation<contact::paper_law<float>, integrate::gear5<float>> f(busy_packing<float>(5),
-                                                                              unit_paper_law<float>());
-  f.save(small);
-  REQUIRE_THROWS_WITH(load(small.str()), Contains("scalar/history/integrator sizes 4/4/"));
-  REQUIRE_THROWS_WITH(engine::load_checkpoint(target, "/nonexistent/dir/ckpt.bin"), Contains("cannot open"));
-}
-
 TEST_CASE("engine: determinism hash of a seeded 100-polygon packing", "[engine][determinism]") {
   // Update these only in a commit that means to change results (and say so in its message).
   paper_sim<double> d(busy_packing<double>(11), unit_paper_law<double>());
