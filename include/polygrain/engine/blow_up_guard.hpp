@@ -32,7 +32,8 @@ struct blow_up_guard_options {
   /// put in, over the last window and over the last `long_windows` windows (fast and slow growth): mechanical
   /// energy H = E_kin + E_elastic can only grow by the work of external forces (boundary drivers, gravity,
   /// prescribed bodies); dampers and friction only take. Stable runs show a loss in every window (measured
-  /// on the engine tests' packings: worst −0.003); blow-ups create 2–20 × the energy present.
+  /// on the engine tests' packings, seeds 1–5: worst −0.013 in the first 9 t_s, −4e-4 later; docs/engine.md);
+  /// blow-ups create 2–20 × the energy present.
   S max_energy_gain = S(1);
   /// Steps per energy window.
   std::uint64_t window = 100;

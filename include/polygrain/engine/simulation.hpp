@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// simulation<Law, Integrator, Boundary, BroadPhase, S>: one object owning all the state of a DEM run of
+// simulation<Law, Integrator, Boundary, BroadPhase, S, Overlap>: one object owning all the state of a DEM run of
 // convex polygons: bodies (structure of arrays), shapes, the cached world vertices, the contact table with
 // the law's typed history, the integrator's auxiliary state and the policies. Copying it makes an
 // independent clone (the load–unload probes of the paper rely on this).

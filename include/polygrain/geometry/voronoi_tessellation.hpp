@@ -48,7 +48,7 @@ inline constexpr long long voronoi_max_cells = 100'000'000;
 ///     check 2R < the distance from p to the nearest seed outside the 7 × 7 cells (else numerical_error)
 ///
 /// Throws invalid_argument unless 3 ≤ nx, ny, nx·ny ≤ 10⁸ and ℓ is finite and > 0 (with nx·ℓ, ny·ℓ finite).
-/// Cost: O(nx·ny), about a microsecond per cell.
+/// Cost: O(nx·ny), about 4 µs per cell (40 × 40 in ~6 ms; docs/voronoi.md).
 template <class S = double>
 tessellation<S> voronoi_tessellation(int nx, int ny, detail::non_deduced_t<S> ell, std::uint64_t seed) {
   using polygrain::detail::concat;

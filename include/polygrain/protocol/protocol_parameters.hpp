@@ -18,7 +18,7 @@ namespace polygrain::protocol {
 template <class S = double>
 struct protocol_parameters {
   contact::paper_law_parameters<S> material;  ///< kn = 160 MPa, ζ = 0.33, μ = 0.25, α1 = 0.1, α2 = 0.5, ρ, ℓ
-  /// Δt in t_s. Velocity Verlet (the protocol's integrator, protocol/paper_simulation.hpp) runs a compressed
+  /// Δt in t_s. Velocity Verlet (the protocol's integrator, protocol/lab_simulation.hpp) runs a compressed
   /// 10×10 Voronoi sample with the paper's damping stably at 0.04 t_s and blows up at 0.06 (measured,
   /// docs/protocol.md); 0.02 keeps a factor 2. gear5 would need ≤ 0.002 t_s (docs/integrators.md).
   S dt = S(0.02);

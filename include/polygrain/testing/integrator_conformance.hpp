@@ -40,7 +40,8 @@ struct integrator_options {
   /// −1 = automatic: min(20, digits/2) halvings, so that the smallest step still moves x (double: 20, float: 12).
   int ramp_levels = -1;
   /// Errors below roundoff_factor · ε · n are roundoff, not truncation, and are not used for the order.
-  /// With float, use coarser runs (e.g. coarsest_steps = 16, refinements = 3) so that errors stay above it.
+  /// With float, use coarser runs (e.g. coarsest_steps = 32, refinements = 3, roundoff_factor = 30, as the kit's
+  /// own float test and docs/concepts/integrator.md do) so that errors stay above it.
   double roundoff_factor = 100;
   /// The method is symplectic: energy_drift then also requires that the energy error does not grow over the run
   /// (the bounded oscillation of a symplectic method), on top of what it requires of every integrator.

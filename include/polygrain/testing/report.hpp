@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// report: the result of a conformance kit (integrators, contact laws, boundary drivers): a list of named checks,
+// report: the result of a conformance kit (integrators, contact laws): a list of named checks,
 // each passed or failed with a message carrying the measured numbers. Framework-agnostic: wrap it in Catch2,
 // GoogleTest or a plain main with `INFO(r.summary()); REQUIRE(r);`.
 #pragma once
