@@ -45,9 +45,18 @@ void read_points(binary_reader& r, std::vector<vec2<S>>& c, std::uint64_t n) {
   c.resize(flat.size());
   for (std::size_t i = 0; i < flat.size(); ++i) c[i] = vec2<S>(flat[i][0], flat[i][1]);
 }
-inline void write_string(binary_writer& w, std::string const& s) { w.array(std::vector<char>(s.begin(), s.end())); }
+// A type name longer than this is refused on writing (deep template nesting), so that every checkpoint written
+// can be read back, and a corrupt length cannot make the reader allocate without bound.
+inline constexpr std::size_t checkpoint_max_name = 1 << 16;
+
+inline void write_string(binary_writer& w, std::string const& s) {
+  if (s.size() > checkpoint_max_name)
+    throw io_error(polygrain::detail::concat("write_checkpoint: a type name of ", s.size(), " characters (at most ",
+                                             checkpoint_max_name, "): ", s.substr(0, 200), "..."));
+  w.array(std::vector<char>(s.begin(), s.end()));
+}
 inline std::string read_string(binary_reader& r) {
-  auto const chars = r.template array<char>(4096);
+  auto const chars = r.template array<char>(checkpoint_max_name);
   return std::string(chars.begin(), chars.end());
 }
 

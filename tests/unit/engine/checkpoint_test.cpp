@@ -7,6 +7,7 @@
 #include <cstring>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "catch.hpp"
 #include "support/busy_packing.hpp"
@@ -35,6 +36,13 @@ using paper_sim = polygrain::simulation<contact::paper_law<S>, integrate::gear5<
 struct relabelled_paper_law : contact::paper_law<double> {
   explicit relabelled_paper_law(contact::paper_law<double> const& law) : contact::paper_law<double>(law) {}
 };
+
+// A law whose type name is about 90 000 characters long (an integer sequence of 15 000 values in its name).
+template <class Tag>
+struct tagged_law : contact::paper_law<double> {
+  explicit tagged_law(contact::paper_law<double> const& law) : contact::paper_law<double>(law) {}
+};
+using long_named_law = tagged_law<std::make_integer_sequence<int, 15000>>;
 
 std::uint64_t fnv1a(std::string const& bytes) {
   std::uint64_t h = 0xcbf29ce484222325ull;
@@ -200,4 +208,11 @@ TEST_CASE("checkpoint: format version 1 is still read, and a mismatch in it repo
   REQUIRE_THROWS_WITH(resumed.load(f1, "v1 checkpoint"),
                       Contains("an unnamed writer (format version 1) with scalar/history/integrator sizes 4/4/") &&
                           Contains("this simulation has scalar double"));
+}
+
+TEST_CASE("checkpoint: a type name too long to read back is refused when writing", "[engine][checkpoint]") {
+  polygrain::simulation<long_named_law, integrate::gear5<double>> sim(busy_packing<double>(5, 4),
+                                                                      long_named_law(unit_paper_law<double>()));
+  std::stringstream ss;
+  REQUIRE_THROWS_WITH(sim.save(ss), Contains("write_checkpoint: a type name of ") && Contains("(at most 65536)"));
 }
