@@ -13,6 +13,7 @@
 #include "polygrain/contact/contact_kinematics.hpp"
 #include "polygrain/contact/contact_law.hpp"
 #include "polygrain/contact/contact_law_part.hpp"
+#include "polygrain/contact/contact_rates.hpp"
 
 namespace polygrain::contact {
 
@@ -88,6 +89,29 @@ class composite_law {
   static part_history_t<I> const& part_history(history_type const& h) noexcept {
     static_assert(!std::is_empty_v<part_history_t<I>>, "composite_law::part_history: part I keeps no history");
     return static_cast<detail::history_slot<I, part_history_t<I>> const&>(h).value;
+  }
+
+  /// The rates of the contact (contact_rates.hpp; docs/concepts/contact_law.md, "Optional: rates"): the sum of
+  /// the parts' rates(), since the parts add their forces (parallel springs and dashpots add stiffnesses and
+  /// rates). Present only when **every** part has rates(): a part without them (a user's Hertz spring, say)
+  /// has a stiffness the composite cannot know, and counting it as 0 would make the time-step advisor
+  /// optimistic. For paper_law it is {kn, kt, γn, γt}; for frictionless_law {kn, 0, γn, 0}.
+  template <bool every_part_has_rates = (has_rates_v<Parts> && ...),
+            std::enable_if_t<every_part_has_rates, int> = 0>
+  contact_rates<scalar_type> rates() const {
+    contact_rates<scalar_type> sum{};
+    std::apply(
+        [&sum](Parts const&... parts) {
+          auto add = [&sum](contact_rates<scalar_type> const& r) {
+            sum.kn += r.kn;
+            sum.kt += r.kt;
+            sum.gamma_n += r.gamma_n;
+            sum.gamma_t += r.gamma_t;
+          };
+          (add(parts.rates()), ...);
+        },
+        m_parts);
+    return sum;
   }
 
   /// The history of the same contact seen with i and j exchanged: each part's swap_history if it has one,

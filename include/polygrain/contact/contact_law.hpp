@@ -9,6 +9,7 @@
 #include "polygrain/contact/contact_force.hpp"
 #include "polygrain/contact/contact_geometry.hpp"
 #include "polygrain/contact/contact_kinematics.hpp"
+#include "polygrain/contact/contact_rates.hpp"
 
 namespace polygrain::contact {
 
@@ -53,6 +54,23 @@ struct is_contact_law_impl<L, true>
 
 template <class L>
 inline constexpr bool is_contact_law_v = detail::is_contact_law_impl<L>::value;
+
+namespace detail {
+
+// Optional rates: `contact_rates<scalar_type> rates() const`. Any other return type is not the member.
+template <class L, class = void>
+struct has_rates_member : std::false_type {};
+template <class L>
+struct has_rates_member<L, std::void_t<typename L::scalar_type, decltype(std::declval<L const&>().rates())>>
+    : std::is_same<decltype(std::declval<L const&>().rates()), contact_rates<typename L::scalar_type>> {};
+
+}  // namespace detail
+
+/// True when L (a law, or a part of a composite_law) reports its linear(ised) rates through the optional member
+/// `contact_rates<S> rates() const` (docs/concepts/contact_law.md, "Optional: rates"). engine::rates_of(law)
+/// needs it; the engine's blow-up guard uses kt from it when present.
+template <class L>
+inline constexpr bool has_rates_v = detail::has_rates_member<L>::value;
 
 /// Fails to compile, with one message per unmet requirement, unless L models ContactLaw.
 template <class L>

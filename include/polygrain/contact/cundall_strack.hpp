@@ -11,6 +11,7 @@
 #include "polygrain/contact/contact_force.hpp"
 #include "polygrain/contact/contact_geometry.hpp"
 #include "polygrain/contact/contact_kinematics.hpp"
+#include "polygrain/contact/contact_rates.hpp"
 #include "polygrain/contact/detail/validate.hpp"
 #include "polygrain/contact/friction_reading.hpp"
 #include "polygrain/core/error.hpp"
@@ -78,6 +79,9 @@ class cundall_strack {
   S kt() const noexcept { return m_kt; }
   S mu() const noexcept { return m_mu; }
   friction_reading reading() const noexcept { return m_reading; }
+  /// Its share of the contact's rates (contact_rates.hpp): the tangential stiffness kt of the sticking spring
+  /// (a sliding contact is softer, so kt bounds the stiffness from above, which is what the advisor needs).
+  contact_rates<S> rates() const noexcept { return {S(0), m_kt, S(0), S(0)}; }
   /// Calvetti's mode: μ = +∞, never slides.
   bool no_slip() const noexcept { return m_mu == std::numeric_limits<S>::infinity(); }
 

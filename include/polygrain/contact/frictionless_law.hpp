@@ -10,6 +10,7 @@
 namespace polygrain::contact {
 
 ///     fn = kn·A/L_c + γn·m·v_n,   ft = 0.   contact_law_traits: has_friction = false.
+/// rates() (composite_law) = {kn, 0, γn, 0}, what engine::rates_of(law) returns.
 template <class S = double>
 using frictionless_law = composite_law<overlap_area_normal<S>, viscous_damping<S>>;
 

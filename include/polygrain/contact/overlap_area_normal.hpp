@@ -8,6 +8,7 @@
 #include "polygrain/contact/contact_force.hpp"
 #include "polygrain/contact/contact_geometry.hpp"
 #include "polygrain/contact/contact_kinematics.hpp"
+#include "polygrain/contact/contact_rates.hpp"
 #include "polygrain/contact/detail/validate.hpp"
 #include "polygrain/contact/empty_history.hpp"
 
@@ -33,6 +34,10 @@ class overlap_area_normal {
 
   S kn() const noexcept { return m_kn; }
   S min_length() const noexcept { return m_min_length; }
+
+  /// Its share of the contact's rates (contact_rates.hpp): the normal stiffness kn, nothing else. Exact, not a
+  /// linearisation: F_n^e is linear in the mean depth A/L_c.
+  contact_rates<S> rates() const noexcept { return {m_kn, S(0), S(0), S(0)}; }
 
   /// F_n^e = kn·A / max(L_c, L_min).
   S elastic_force(S area, S length) const noexcept { return m_kn * area / std::max(length, m_min_length); }

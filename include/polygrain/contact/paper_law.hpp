@@ -20,6 +20,7 @@ namespace polygrain::contact {
 ///     fn = kn·A/L_c + γn·m·v_n,   ft = kt·Δx_t + γt·m·v_t,   |kt·Δx_t| ≤ μ·kn·A/L_c
 /// and the force on i is −fn·n̂ − ft·t̂. part<0>() is the normal spring, part<1>() the tangential spring (its
 /// history: part_history<1>(h).xi_t = Δx_t), part<2>() the dampers. 8 bytes of history per contact (double).
+/// rates() (composite_law) = {kn, kt, γn, γt}, what engine::rates_of(law) returns.
 template <class S = double>
 using paper_law = composite_law<overlap_area_normal<S>, cundall_strack<S>, viscous_damping<S>>;
 

@@ -6,6 +6,7 @@
 #include "polygrain/contact/contact_force.hpp"
 #include "polygrain/contact/contact_geometry.hpp"
 #include "polygrain/contact/contact_kinematics.hpp"
+#include "polygrain/contact/contact_rates.hpp"
 #include "polygrain/contact/detail/validate.hpp"
 #include "polygrain/contact/empty_history.hpp"
 
@@ -28,6 +29,9 @@ class viscous_damping {
 
   S gamma_n() const noexcept { return m_gamma_n; }
   S gamma_t() const noexcept { return m_gamma_t; }
+
+  /// Its share of the contact's rates (contact_rates.hpp): the damping rates γn, γt, no stiffness.
+  contact_rates<S> rates() const noexcept { return {S(0), S(0), m_gamma_n, m_gamma_t}; }
 
   void contribute(contact_geometry<S> const&, contact_kinematics<S> const& k, history_type&, S,
                   contact_force<S>& f) const noexcept {

@@ -11,7 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "polygrain/contact/paper_law.hpp"
+#include "polygrain/contact/contact_law.hpp"
+#include "polygrain/contact/contact_rates.hpp"
+#include "polygrain/contact/paper_law.hpp"  // not needed here; kept for code that reached paper_law through this header
 #include "polygrain/core/body_store.hpp"
 #include "polygrain/core/vec2.hpp"
 #include "polygrain/core/error.hpp"
@@ -20,12 +22,9 @@
 
 namespace polygrain::engine {
 
-/// The rates of a linear(ised) contact: stiffnesses (force per unit thickness per unit displacement) and the
-/// damping rates of the dashpots γ·m_eff·v.
-template <class S>
-struct contact_rates {
-  S kn{}, kt{}, gamma_n{}, gamma_t{};
-};
+/// The rates of a linear(ised) contact (kn, kt, γn, γt): contact/contact_rates.hpp. Also named here, where it
+/// was first defined, so that engine::contact_rates<S> keeps working.
+using contact::contact_rates;
 
 template <class S>
 struct time_step_advice {
@@ -183,11 +182,22 @@ time_step_advice<S> advise_time_step(body_store<S> const& bodies, std::vector<S>
   return detail::finish_advice<Integrator>(omega2, gamma, false);
 }
 
-/// The rates of the paper's law (kn, kt, γn, γt of its parts).
-template <class S>
-contact_rates<S> rates_of(contact::paper_law<S> const& law) {
-  return {law.template part<0>().kn(), law.template part<1>().kt(), law.template part<2>().gamma_n(),
-          law.template part<2>().gamma_t()};
+/// The rates of any law that reports them: law.rates(), the optional member of the ContactLaw contract
+/// (docs/concepts/contact_law.md, "Optional: rates"; detected by contact::has_rates_v<Law>). The library's laws
+/// have it: paper_law gives {kn, kt, γn, γt} of its parts, frictionless_law {kn, 0, γn, 0}, and any
+/// composite_law whose parts all have rates() the sum of theirs. A law without it fails to compile here with
+/// the message below; build contact_rates<S>{kn, kt, gamma_n, gamma_t} by hand for such a law instead.
+template <class Law>
+auto rates_of(Law const& law) {
+  static_assert(contact::has_rates_v<Law>,
+                "rates_of(law): the law has no member `contact_rates<S> rates() const` (S = its scalar_type); add "
+                "one returning its kn, kt, gamma_n, gamma_t (docs/concepts/contact_law.md, section \"Optional: "
+                "rates\"), give every part of a composite_law a rates() member, or pass "
+                "contact_rates<S>{kn, kt, gamma_n, gamma_t} by hand");
+  if constexpr (contact::has_rates_v<Law>)
+    return law.rates();
+  else
+    return contact_rates<double>{};  // not reached: keeps the static_assert the only error
 }
 
 }  // namespace polygrain::engine
