@@ -224,10 +224,10 @@ class simulation {
   template <class T>
   struct has_invalidate<T, std::void_t<decltype(std::declval<T&>().invalidate())>> : std::true_type {};
 
-  template <class T, class = void>
-  struct has_rates : std::false_type {};
+  // Does the law report its rates (the optional law.rates(), docs/concepts/contact_law.md)? Not detected through
+  // rates_of, which is generic and static_asserts on a law without them.
   template <class T>
-  struct has_rates<T, std::void_t<decltype(rates_of(std::declval<T const&>()))>> : std::true_type {};
+  struct has_rates : std::bool_constant<contact::has_rates_v<T>> {};
 
   static S inverse_kt_of(Law const& law) {
     if constexpr (has_rates<Law>::value) {
