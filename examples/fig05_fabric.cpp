@@ -10,20 +10,14 @@
 #include <fstream>
 #include <limits>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "common/comparison.hpp"
-#include "common/example_cli.hpp"
-#include "common/lab_presets.hpp"
-#include "common/coordination_references.hpp"
 #include "common/elastic_states.hpp"
+#include "common/fabric_figure.hpp"
 #include "common/isotropy_limit.hpp"
 #include "common/state_grid.hpp"
-#include "polygrain/analysis/contact_statistics.hpp"
 #include "polygrain/analysis/fabric.hpp"
-#include "polygrain/analysis/least_squares.hpp"
-#include "polygrain/core/error.hpp"
 #include "polygrain/io/csv_writer.hpp"
 #include "polygrain/io/json_writer.hpp"
 
@@ -37,18 +31,13 @@ double const pi = 3.14159265358979323846;
 std::size_t const residual_bins = 36;
 double const paper_isotropy_q_over_p = 0.4;  // the paper's isotropy limit: "almost no open contacts for q < 0.4p"
 
-bool same_pressure(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); }
-
 /// One row of fabric_vs_qp.csv.
-struct row {
-  examples::grid_state const* state = nullptr;
-  bool main = false;  ///< p = preset.pressure
-  double N0 = kNaN, N = kNaN;
+struct row : examples::fabric_row_base {
+  double N = kNaN;
   std::size_t bodies = 0, contacts = 0;
   double a0 = kNaN, a1 = kNaN, a2 = kNaN, b1 = kNaN, b2 = kNaN;
   double se_a0 = kNaN, se_a1 = kNaN, se_a2 = kNaN, se_b1 = kNaN, se_b2 = kNaN;
   double fit_rms = kNaN, fit_rms_2term = kNaN, noise_rms = kNaN;
-  double qp() const { return state->point.q_over_p; }
   double a() const { return 1 - a0; }
 };
 
@@ -68,57 +57,27 @@ double two_term_residual(examples::grid_state const& s, analysis::fabric<double>
   return std::sqrt(r2 / double(residual_bins));
 }
 
-/// Slope of y against x by least squares, with its standard error: the chord (SE NaN) for 2 points, NaN for
-/// fewer or when the fit fails.
-std::pair<double, double> slope(std::vector<double> const& x, std::vector<double> const& y) {
-  if (x.size() < 2) return {kNaN, kNaN};
-  if (x.size() == 2) return {(y[1] - y[0]) / (x[1] - x[0]), kNaN};
-  try {
-    auto const fit = analysis::fit_linear(x, y);
-    return {fit.beta(1), fit.standard_error(1)};
-  } catch (polygrain::error const&) {
-    return {kNaN, kNaN};
-  }
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  auto const opt = examples::parse_options(argc, argv, "out/fig05_fabric");
-  auto const preset = examples::make_lab_preset(opt);
-  auto const grid = examples::load_or_run_grid(preset, examples::grid_points(preset), opt);
-  std::vector<std::string> notes;
-
-  // 1. The states sorted by (p, q/p); N0 per pressure = N (interior polygons) of the q/p = 0 state at that p.
-  auto const references = examples::coordination_references(grid, notes);
-  auto const& order = references.order;
-  auto N0_of = [&](double p) { return references.N0_of(p); };
+  // 1. The grid; its states sorted by (p, q/p); N0 per pressure = N (interior polygons) of the q/p = 0 state there.
+  examples::fabric_figure fig(argc, argv, "out/fig05_fabric");
+  auto const& opt = fig.opt;
+  auto const& preset = fig.preset;
+  auto& notes = fig.notes;
 
   // 2. The fabric of every state.
-  std::vector<row> rows;
-  for (auto const* s : order) {
-    row r;
-    r.state = s;
-    r.main = same_pressure(s->point.p, preset.pressure);
-    r.N0 = N0_of(s->point.p);
-    if (!s->relaxed)
-      notes.push_back(s->point.name() + " did not relax: flagged (relaxed = 0 in the CSV), used in no comparison");
-    try {
-      if (!(r.N0 > 0)) throw polygrain::invalid_argument("no N0 at this pressure");
-      auto const f = analysis::fabric<double>::from_records(s->contacts, s->on_contour, r.N0, residual_bins);
-      r.N = f.coordination();
-      r.bodies = f.counted_bodies;
-      r.contacts = f.counted_contacts;
-      r.a0 = f.a0, r.a1 = f.a1, r.a2 = f.a2, r.b1 = f.b1, r.b2 = f.b2;
-      r.se_a0 = f.se_a0, r.se_a1 = f.se_a1, r.se_a2 = f.se_a2, r.se_b1 = f.se_b1, r.se_b2 = f.se_b2;
-      r.fit_rms = f.fit_rms;
-      r.noise_rms = f.noise_rms;
-      r.fit_rms_2term = two_term_residual(*s, f);
-    } catch (polygrain::error const& e) {
-      notes.push_back(s->point.name() + ": no fabric (" + e.what() + ")");
-    }
-    rows.push_back(r);
-  }
+  auto const rows = fig.rows<row>([](row& r, examples::grid_state const& s) {
+    auto const f = analysis::fabric<double>::from_records(s.contacts, s.on_contour, r.N0, residual_bins);
+    r.N = f.coordination();
+    r.bodies = f.counted_bodies;
+    r.contacts = f.counted_contacts;
+    r.a0 = f.a0, r.a1 = f.a1, r.a2 = f.a2, r.b1 = f.b1, r.b2 = f.b2;
+    r.se_a0 = f.se_a0, r.se_a1 = f.se_a1, r.se_a2 = f.se_a2, r.se_b1 = f.se_b1, r.se_b2 = f.se_b2;
+    r.fit_rms = f.fit_rms;
+    r.noise_rms = f.noise_rms;
+    r.fit_rms_2term = two_term_residual(s, f);
+  });
 
   {
     std::string const file = (opt.out / "fabric_vs_qp.csv").string();
@@ -137,9 +96,9 @@ int main(int argc, char** argv) {
   std::vector<row const*> main;
   for (auto const& r : rows)
     if (r.main && r.state->relaxed && std::isfinite(r.a0)) main.push_back(&r);
-  double const N0_main = N0_of(preset.pressure);
+  double const N0_main = fig.N0_of(preset.pressure);
   // The isotropy limit, by the definition Fig. 6 shares (a < 0.01 and |α| < 0.02; common/isotropy_limit.hpp).
-  auto const limit = examples::isotropy_limit_of(examples::elastic_states(grid, preset.pressure));
+  auto const limit = examples::isotropy_limit_of(examples::elastic_states(fig.grid, preset.pressure));
   if (!limit.note.empty()) notes.push_back("isotropy limit: " + limit.note);
   double const our_limit = limit.interpolated;
   // Over the paper's window 0 < q/p < 0.4: max |a| (a diagnostic: the window is the paper's result). Below our own
@@ -163,7 +122,7 @@ int main(int argc, char** argv) {
       a0_hi.push_back(r->a0);
       a1_hi.push_back(r->a1);
     }
-  auto const a0_slope = slope(x_hi, a0_hi), a1_slope = slope(x_hi, a1_hi);
+  auto const a0_slope = examples::slope_of(x_hi, a0_hi), a1_slope = examples::slope_of(x_hi, a1_hi);
   if (x_hi.size() < 3)
     notes.push_back("fewer than 3 relaxed states above our isotropy limit: the slopes above it are chords or NaN");
   row const* top = main.empty() ? nullptr : main.back();
@@ -176,10 +135,10 @@ int main(int argc, char** argv) {
       comparison::between("fabric.N0", "initial coordination N0 (interior polygons, q/p = 0)", N0_main, 5.9, 6.1,
                           "6.0"),
       examples::isotropy_limit_row(limit),
-      comparison::holds("fabric.a0_decreases", "a0 decreases " + above + ": slope da0/d(q/p)", a0_slope.first,
-                        a0_slope.first < 0, "decreases", "< 0"),
-      comparison::holds("fabric.a1_grows", "a1 grows " + above + ": slope da1/d(q/p)", a1_slope.first,
-                        a1_slope.first > 0, "grows", "> 0"),
+      comparison::holds("fabric.a0_decreases", "a0 decreases " + above + ": slope da0/d(q/p)", a0_slope.slope,
+                        a0_slope.slope < 0, "decreases", "< 0"),
+      comparison::holds("fabric.a1_grows", "a1 grows " + above + ": slope da1/d(q/p)", a1_slope.slope,
+                        a1_slope.slope > 0, "grows", "> 0"),
       comparison::holds("fabric.a1_noise_below_limit", "a1 ~ 0 below our isotropy limit: max |a1|/SE",
                         max_a1_sigma_below, max_a1_sigma_below < 2, "a1 ~ 0", "< 2 standard errors")
           .as(row_class::project_rule, "2 SE is our criterion for a1 ~ 0"),
@@ -198,32 +157,23 @@ int main(int argc, char** argv) {
       finite = false;
   std::ofstream js(opt.out / "summary.json");
   polygrain::io::json_writer j(js);
-  j.begin_object().member("example", "fig05_fabric: fabric coefficients a0, a1, a2 of the branch vectors vs q/p");
-  preset.write(j);
-  j.member("counting", "interior polygons (not owning contour segments), both branch vectors of each contact")
-      .member("N0_definition", "N of the q/p = 0 state at the same p (docs/model.md §1.13)")
-      .member("N0", N0_main)
-      .member("residual_bins", static_cast<unsigned long long>(residual_bins))
+  fig.begin_summary(j, "fig05_fabric: fabric coefficients a0, a1, a2 of the branch vectors vs q/p",
+                    "N of the q/p = 0 state at the same p (docs/model.md §1.13)");
+  j.member("residual_bins", static_cast<unsigned long long>(residual_bins))
       .member("max_abs_a_below_0.4", max_a_below)
       .member("max_abs_a1_below_our_limit", max_a1_below)
       .member("max_abs_a1_over_se_below_our_limit", max_a1_sigma_below)
       .member("isotropy_rule", "a < 0.01 and |alpha| < 0.02 (docs/model.md §3), walking up in q/p from q = 0")
       .member("isotropy_limit_q_over_p", our_limit)
       .member("isotropy_limit_failed_by", limit.failed_by)
-      .member("slope_a0_above_our_limit", a0_slope.first)
-      .member("slope_a0_above_our_limit_se", a0_slope.second)
-      .member("slope_a1_above_our_limit", a1_slope.first)
-      .member("slope_a1_above_our_limit_se", a1_slope.second);
+      .member("slope_a0_above_our_limit", a0_slope.slope)
+      .member("slope_a0_above_our_limit_se", a0_slope.se)
+      .member("slope_a1_above_our_limit", a1_slope.slope)
+      .member("slope_a1_above_our_limit_se", a1_slope.se);
   j.key("states").begin_array();
-  for (auto const& r : rows)
-    j.begin_object()
-        .member("name", r.state->point.name())
-        .member("p_Pa", r.state->point.p)
-        .member("q_over_p", r.qp())
-        .member("relaxed", r.state->relaxed)
-        .member("all_relaxed", r.state->all_relaxed)
-        .member("used_in_comparisons", r.main && r.state->relaxed && std::isfinite(r.a0))
-        .member("N0", r.N0)
+  for (auto const& r : rows) {
+    examples::fabric_figure::begin_state(j, r, r.main && r.state->relaxed && std::isfinite(r.a0));
+    j.member("N0", r.N0)
         .member("N", r.N)
         .member("a0", r.a0)
         .member("a0_se", r.se_a0)
@@ -237,12 +187,9 @@ int main(int argc, char** argv) {
         .member("fit_rms_2term", r.fit_rms_2term)
         .member("noise_rms", r.noise_rms)
         .end_object();
+  }
   j.end_array();
-  j.key("notes").begin_array();
-  for (auto const& n : notes) j.value(n);
-  j.end_array();
-  examples::write_comparisons(j, comparisons, opt.out);
-  j.end_object();
+  fig.end_summary(j, comparisons);
   js << '\n';
 
   for (auto const* r : main)

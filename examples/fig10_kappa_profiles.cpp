@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <exception>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -152,11 +151,4 @@ static int run(int argc, char** argv) {
   return finite ? 0 : 1;
 }
 
-int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (std::exception const& e) {
-    std::fprintf(stderr, "fig10_kappa_profiles: %s\n", e.what());
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return examples::main_reporting_errors("fig10_kappa_profiles", argc, argv, run); }

@@ -291,11 +291,4 @@ static int run(int argc, char** argv) {
   return finite ? 0 : 1;
 }
 
-int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (std::exception const& e) {
-    std::fprintf(stderr, "fig11_flow_rule: %s\n", e.what());
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return examples::main_reporting_errors("fig11_flow_rule", argc, argv, run); }

@@ -9,18 +9,12 @@
 #include <fstream>
 #include <limits>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "common/comparison.hpp"
-#include "common/example_cli.hpp"
-#include "common/lab_presets.hpp"
-#include "common/coordination_references.hpp"
+#include "common/fabric_figure.hpp"
 #include "common/state_grid.hpp"
-#include "polygrain/analysis/contact_statistics.hpp"
 #include "polygrain/analysis/fabric.hpp"
-#include "polygrain/analysis/least_squares.hpp"
-#include "polygrain/core/error.hpp"
 #include "polygrain/io/csv_writer.hpp"
 #include "polygrain/io/json_writer.hpp"
 
@@ -32,59 +26,37 @@ namespace {
 double const kNaN = std::numeric_limits<double>::quiet_NaN();
 double const low_q_over_p = 0.2;  // "low q/p" for the sign of c1: 0 < q/p ≤ 0.2
 
-bool same_pressure(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); }
-
 /// One row of sliding_fabric_vs_qp.csv.
-struct row {
-  examples::grid_state const* state = nullptr;
-  bool main = false;  ///< p = preset.pressure
-  double N0 = kNaN, N = kNaN, Ns = kNaN, ns = kNaN, a0 = kNaN;
+struct row : examples::fabric_row_base {
+  double N = kNaN, Ns = kNaN, ns = kNaN, a0 = kNaN;
   std::size_t bodies = 0, sliding_ends = 0;
   double c0 = kNaN, c1 = kNaN, c2 = kNaN, d1 = kNaN, d2 = kNaN;
   double se_c0 = kNaN, se_c1 = kNaN, se_c2 = kNaN, se_d1 = kNaN, se_d2 = kNaN;
   double sliding_fold_deg = kNaN;
-  double qp() const { return state->point.q_over_p; }
 };
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  auto const opt = examples::parse_options(argc, argv, "out/fig13_sliding_fabric");
-  auto const preset = examples::make_lab_preset(opt);
-  auto const grid = examples::load_or_run_grid(preset, examples::grid_points(preset), opt);
-  std::vector<std::string> notes;
-
-  // 1. The states sorted by (p, q/p); N0 per pressure = N (interior polygons) of the q/p = 0 state at that p.
-  auto const references = examples::coordination_references(grid, notes);
-  auto const& order = references.order;
-  auto N0_of = [&](double p) { return references.N0_of(p); };
+  // 1. The grid; its states sorted by (p, q/p); N0 per pressure = N (interior polygons) of the q/p = 0 state there.
+  examples::fabric_figure fig(argc, argv, "out/fig13_sliding_fabric");
+  auto const& opt = fig.opt;
+  auto const& preset = fig.preset;
+  auto& notes = fig.notes;
 
   // 2. The sliding fabric of every state.
-  std::vector<row> rows;
-  for (auto const* s : order) {
-    row r;
-    r.state = s;
-    r.main = same_pressure(s->point.p, preset.pressure);
-    r.N0 = N0_of(s->point.p);
-    if (!s->relaxed)
-      notes.push_back(s->point.name() + " did not relax: flagged (relaxed = 0 in the CSV), used in no comparison");
-    try {
-      if (!(r.N0 > 0)) throw polygrain::invalid_argument("no N0 at this pressure");
-      auto const f = analysis::fabric<double>::from_records(s->contacts, s->on_contour, r.N0);
-      r.N = f.coordination();
-      r.bodies = f.counted_bodies;
-      r.sliding_ends = f.sliding_branch_vectors;
-      r.Ns = double(f.sliding_branch_vectors) / double(f.counted_bodies);
-      r.ns = f.sliding_fraction();
-      r.a0 = f.a0;
-      r.c0 = f.c0, r.c1 = f.c1, r.c2 = f.c2, r.d1 = f.d1, r.d2 = f.d2;
-      r.se_c0 = f.se_c0, r.se_c1 = f.se_c1, r.se_c2 = f.se_c2, r.se_d1 = f.se_d1, r.se_d2 = f.se_d2;
-      r.sliding_fold_deg = f.sliding_mean_folded_deg;
-    } catch (polygrain::error const& e) {
-      notes.push_back(s->point.name() + ": no fabric (" + e.what() + ")");
-    }
-    rows.push_back(r);
-  }
+  auto const rows = fig.rows<row>([](row& r, examples::grid_state const& s) {
+    auto const f = analysis::fabric<double>::from_records(s.contacts, s.on_contour, r.N0);
+    r.N = f.coordination();
+    r.bodies = f.counted_bodies;
+    r.sliding_ends = f.sliding_branch_vectors;
+    r.Ns = double(f.sliding_branch_vectors) / double(f.counted_bodies);
+    r.ns = f.sliding_fraction();
+    r.a0 = f.a0;
+    r.c0 = f.c0, r.c1 = f.c1, r.c2 = f.c2, r.d1 = f.d1, r.d2 = f.d2;
+    r.se_c0 = f.se_c0, r.se_c1 = f.se_c1, r.se_c2 = f.se_c2, r.se_d1 = f.se_d1, r.se_d2 = f.se_d2;
+    r.sliding_fold_deg = f.sliding_mean_folded_deg;
+  });
 
   {
     std::string const file = (opt.out / "sliding_fabric_vs_qp.csv").string();
@@ -119,17 +91,10 @@ int main(int argc, char** argv) {
       x.push_back(r->qp());
       y.push_back(r->c0);
     }
-    if (x.size() == 2) {
-      c0_slope = (y[1] - y[0]) / (x[1] - x[0]);
-    } else if (x.size() > 2) {
-      try {
-        auto const fit = analysis::fit_linear(x, y);
-        c0_slope = fit.beta(1);
-        c0_slope_se = fit.standard_error(1);
-      } catch (polygrain::error const& e) {
-        notes.push_back(std::string("c0 slope: fit failed (") + e.what() + ")");
-      }
-    }
+    auto const c0 = examples::slope_of(x, y);
+    c0_slope = c0.slope;
+    c0_slope_se = c0.se;
+    if (!c0.failure.empty()) notes.push_back("c0 slope: fit failed (" + c0.failure + ")");
     if (x.size() < 3) notes.push_back("fewer than 3 relaxed states: the c0 slope is a chord or NaN");
   }
   // c0 (sliding contacts per particle) is the paper's literal "number of the sliding contacts" increasing: the
@@ -148,32 +113,22 @@ int main(int argc, char** argv) {
   };
 
   // 4. Summary.
-  double const N0_main = N0_of(preset.pressure);
+  double const N0_main = fig.N0_of(preset.pressure);
   bool finite = std::isfinite(N0_main);
   for (auto const& r : rows)
     if (r.main && (!std::isfinite(r.c0) || !std::isfinite(r.c1) || !std::isfinite(r.c2) || !std::isfinite(r.ns)))
       finite = false;
   std::ofstream js(opt.out / "summary.json");
   polygrain::io::json_writer j(js);
-  j.begin_object().member("example", "fig13_sliding_fabric: fabric c0, c1, c2 of the sliding contacts vs q/p");
-  preset.write(j);
-  j.member("counting", "interior polygons (not owning contour segments), both branch vectors of each contact")
-      .member("N0_definition",
-              "N of the q/p = 0 state at the same p (docs/model.md §1.13); c0, c1, c2 are divided by it")
-      .member("N0", N0_main)
-      .member("max_c1_low_q_over_p", max_c1_low)
+  fig.begin_summary(j, "fig13_sliding_fabric: fabric c0, c1, c2 of the sliding contacts vs q/p",
+                    "N of the q/p = 0 state at the same p (docs/model.md §1.13); c0, c1, c2 are divided by it");
+  j.member("max_c1_low_q_over_p", max_c1_low)
       .member("slope_c0", c0_slope)
       .member("slope_c0_se", c0_slope_se);
   j.key("states").begin_array();
-  for (auto const& r : rows)
-    j.begin_object()
-        .member("name", r.state->point.name())
-        .member("p_Pa", r.state->point.p)
-        .member("q_over_p", r.qp())
-        .member("relaxed", r.state->relaxed)
-        .member("all_relaxed", r.state->all_relaxed)
-        .member("used_in_comparisons", r.main && r.state->relaxed && std::isfinite(r.c0))
-        .member("N", r.N)
+  for (auto const& r : rows) {
+    examples::fabric_figure::begin_state(j, r, r.main && r.state->relaxed && std::isfinite(r.c0));
+    j.member("N", r.N)
         .member("N_s", r.Ns)
         .member("n_s", r.ns)
         .member("c0", r.c0)
@@ -186,12 +141,9 @@ int main(int argc, char** argv) {
         .member("d2", r.d2)
         .member("sliding_mean_folded_deg", r.sliding_fold_deg)
         .end_object();
+  }
   j.end_array();
-  j.key("notes").begin_array();
-  for (auto const& n : notes) j.value(n);
-  j.end_array();
-  examples::write_comparisons(j, comparisons, opt.out);
-  j.end_object();
+  fig.end_summary(j, comparisons);
   js << '\n';
 
   for (auto const* r : main)

@@ -218,11 +218,4 @@ static int run(int argc, char** argv) {
   return finite ? 0 : 1;
 }
 
-int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (std::exception const& e) {
-    std::fprintf(stderr, "fig14_plastic_modulus: %s\n", e.what());
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return examples::main_reporting_errors("fig14_plastic_modulus", argc, argv, run); }

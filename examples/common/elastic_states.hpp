@@ -10,6 +10,7 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <limits>
 #include <string>
 #include <vector>
@@ -170,6 +171,29 @@ struct taylor_result {
   }
 };
 
+namespace detail {
+/// One of the fits of taylor_fits_of made on its own (when the joint fit failed): the result of `fit` into `out`, its
+/// coefficients and standard errors into `beta` and `se` (lowest order first), R² into `r_squared`. A fit that throws
+/// leaves them as they were (NaN), notes "<what>: <why>" and returns false.
+template <class Fit>
+bool fit_alone(std::vector<std::string>& notes, std::string const& what, Fit&& fit,
+               polygrain::analysis::least_squares_fit<double>& out, std::initializer_list<double*> beta,
+               std::initializer_list<double*> se, double& r_squared) {
+  try {
+    out = fit();
+    Eigen::Index k = 0;
+    for (double* b : beta) *b = out.beta(k++);
+    k = 0;
+    for (double* e : se) *e = out.standard_error(k++);
+    r_squared = out.r_squared;
+    return true;
+  } catch (std::exception const& ex) {
+    notes.push_back(what + ": " + ex.what());
+    return false;
+  }
+}
+}  // namespace detail
+
 inline taylor_result taylor_fits_of(std::vector<elastic_state> const& states) {
   namespace analysis = polygrain::analysis;
   taylor_result t;
@@ -202,34 +226,15 @@ inline taylor_result taylor_fits_of(std::vector<elastic_state> const& states) {
   } catch (std::exception const& ex) {
     t.notes.push_back(std::string("joint Taylor fit failed (fitting E, nu, alpha one by one): ") + ex.what());
   }
-  try {
-    f.E_fit = analysis::fit_linear(a, E);
-    f.E0 = f.E_fit.beta(0), f.E1 = f.E_fit.beta(1);
-    f.se_E0 = f.E_fit.standard_error(0), f.se_E1 = f.E_fit.standard_error(1);
-    f.r_squared_E = f.E_fit.r_squared;
-    t.E_ok = true;
-  } catch (std::exception const& ex) {
-    t.notes.push_back(std::string("E(a) linear fit: ") + ex.what());
-  }
-  try {
-    f.nu_fit = analysis::fit_quadratic(a, nu);
-    f.nu0 = f.nu_fit.beta(0), f.nu1 = f.nu_fit.beta(1), f.nu2 = f.nu_fit.beta(2);
-    f.se_nu0 = f.nu_fit.standard_error(0), f.se_nu1 = f.nu_fit.standard_error(1);
-    f.se_nu2 = f.nu_fit.standard_error(2);
-    f.r_squared_nu = f.nu_fit.r_squared;
-    t.nu_ok = true;
-  } catch (std::exception const& ex) {
-    t.notes.push_back(std::string("nu(a) quadratic fit: ") + ex.what());
-  }
-  try {
-    f.alpha_fit = analysis::fit_linear(a, alpha);
-    f.alpha0 = f.alpha_fit.beta(0), f.alpha1 = f.alpha_fit.beta(1);
-    f.se_alpha0 = f.alpha_fit.standard_error(0), f.se_alpha1 = f.alpha_fit.standard_error(1);
-    f.r_squared_alpha = f.alpha_fit.r_squared;
-    t.alpha_ok = true;
-  } catch (std::exception const& ex) {
-    t.notes.push_back(std::string("alpha(a) linear fit: ") + ex.what());
-  }
+  t.E_ok = detail::fit_alone(
+      t.notes, "E(a) linear fit", [&] { return analysis::fit_linear(a, E); }, f.E_fit, {&f.E0, &f.E1},
+      {&f.se_E0, &f.se_E1}, f.r_squared_E);
+  t.nu_ok = detail::fit_alone(
+      t.notes, "nu(a) quadratic fit", [&] { return analysis::fit_quadratic(a, nu); }, f.nu_fit,
+      {&f.nu0, &f.nu1, &f.nu2}, {&f.se_nu0, &f.se_nu1, &f.se_nu2}, f.r_squared_nu);
+  t.alpha_ok = detail::fit_alone(
+      t.notes, "alpha(a) linear fit", [&] { return analysis::fit_linear(a, alpha); }, f.alpha_fit,
+      {&f.alpha0, &f.alpha1}, {&f.se_alpha0, &f.se_alpha1}, f.r_squared_alpha);
   return t;
 }
 

@@ -4,7 +4,9 @@
 // Unknown options and bad values stop the program with a message naming them (exit code 2).
 #pragma once
 
+#include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -66,6 +68,18 @@ inline example_options parse_options(int argc, char** argv, std::string const& d
   std::filesystem::create_directories(o.out, ec);
   if (ec) usage_error(argv[0], "cannot create output folder '" + o.out.string() + "': " + ec.message());
   return o;
+}
+
+/// The whole of main() for an example whose work, run(argc, argv), may throw: an error ends the program with
+/// "<program>: <what>" on stderr and exit code 1, instead of std::terminate's abort.
+template <class Run>
+int main_reporting_errors(char const* program, int argc, char** argv, Run&& run) {
+  try {
+    return run(argc, argv);
+  } catch (std::exception const& e) {
+    std::fprintf(stderr, "%s: %s\n", program, e.what());
+    return 1;
+  }
 }
 
 }  // namespace examples
