@@ -17,6 +17,10 @@ fi
 
 # shellcheck source=scripts/setup.sh
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
+# The tests also read the VTK output back with VTK itself (tests/vtk): Debian's python3-vtk9, a test-only package
+# (51.7 MB to download, 250 MB installed, ~13 s to install), so it is added here and not in setup.sh, which
+# scripts/reproduce.sh shares.
+polygrain_packages+=(python3-vtk9)
 polygrain_setup
 
 start=$SECONDS

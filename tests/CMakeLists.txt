@@ -38,6 +38,7 @@ add_subdirectory(compile_fail)
 
 # Every citation of docs/model.md must resolve, and the old internal notes must not be cited.
 add_subdirectory(docs)
+add_subdirectory(vtk)
 
 # scripts/report.sh counts measured rows once per id and fails on inconsistent rows (fixture trees, no simulation).
 find_program(POLYGRAIN_TEST_BASH bash)
