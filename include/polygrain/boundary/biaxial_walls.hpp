@@ -1,18 +1,29 @@
 // SPDX-License-Identifier: MIT
-// biaxial_walls<S>: a boundary driver made of four frictionless axis-aligned walls (a biaxial box), each fixed,
-// moving at a prescribed velocity or servo-controlled to a target stress. Polygon–wall forces follow the paper's
-// overlap-area law (kn·A/L plus a normal dashpot). docs/concepts/boundary_driver.md, section "Biaxial walls".
+// biaxial_walls<S, WallLaw>: a boundary driver made of four axis-aligned walls (a biaxial box), each fixed, moving
+// at a prescribed velocity or servo-controlled to a target stress. Polygon–wall forces come from a contact law,
+// the policy WallLaw: by default the paper's overlap-area law without friction (kn·A/L plus a normal dashpot, as
+// before the policy existed, bit for bit); any ContactLaw, e.g. contact::paper_law for frictional walls with
+// the grains' own law. docs/concepts/boundary_driver.md, section "Biaxial walls".
 #pragma once
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "polygrain/boundary/wall_control.hpp"
 #include "polygrain/boundary/wall_side.hpp"
+#include "polygrain/contact/contact_force.hpp"
+#include "polygrain/contact/contact_geometry.hpp"
+#include "polygrain/contact/contact_kinematics.hpp"
+#include "polygrain/contact/contact_law.hpp"
+#include "polygrain/contact/contact_rates.hpp"
+#include "polygrain/contact/contact_table.hpp"
 #include "polygrain/contact/detail/validate.hpp"
+#include "polygrain/contact/frictionless_law.hpp"
 #include "polygrain/core/error.hpp"
 #include "polygrain/core/vec2.hpp"
 #include "polygrain/detail/format.hpp"
@@ -23,20 +34,44 @@ namespace polygrain::boundary {
 /// The box [x_min, x_max] × [y_min, y_max]; each wall is the half-plane beyond its line (x < x_min for the
 /// left wall, and so on), infinite along the line, so a polygon in a corner meets two walls independently.
 ///
-/// Force of wall w on a polygon i that reaches beyond it (docs/model.md §1.4 with the wall as a body of infinite
-/// mass): A = area of the part of i beyond the line, L = length of the line inside i (the chord), x_c = the
-/// centroid of that part, n̂ = the wall's outward normal, v_n = (v_i + ω_i ẑ×(x_c − x_i) − v_w)·n̂ (> 0 when
-/// approaching the wall),
-///     fn = kn·A / max(L, min_length) + γn·m_i·v_n,    F_i = −fn·n̂ at x_c, τ_i = (x_c − x_i) × F_i.
-/// No tangential force (frictionless walls: the standard biaxial box). As in the paper's contact law the
-/// dashpot is not clipped, so fn may briefly be negative while a polygon leaves a wall. Bodies with zero
-/// inverse mass and inverse inertia (fixed bodies) are ignored.
+/// **The wall law.** A polygon i reaching beyond wall w is a contact between body i and the wall, a body of
+/// infinite mass that does not turn, and WallLaw (any ContactLaw over S) gives its force. The contact is handed
+/// to the law in the pair's canonical frame with the polygon as body i and the wall as body j:
 ///
-/// Servo walls (wall_control::servo) have no inertia: their outward speed is gain·(σ_e − σ_target), with σ_e the
-/// elastic stress Σ fn_elastic / length(side). The dashpots are left out of the measurement on purpose: with
-/// them the wall's own velocity feeds back through γn·m·v_n (loop gain ~ gain·γn·m·n_contacts/length), which
-/// made a 5 × 5 sample oscillate from gain 0.1 ℓ/(kn·t_s) up; without them it was measured stable up to
-/// gain·kn·dt/ℓ ≈ 1 (docs). At rest both measures agree.
+///   contact_geometry   normal n̂   = the wall's outward normal (±x̂ or ±ŷ exactly: from the polygon into the wall)
+///                      tangent t̂  = ẑ × n̂
+///                      area A     = area of the part of i beyond the line
+///                      length     = max(L, min_length), L = the chord of the line inside i (the contact line)
+///                      point x_c  = the centroid of the part beyond the line
+///                      branch_i   = x_c − x_i;  branch_j = x_c minus its foot on the wall's line (along n̂:
+///                                   the wall has no centroid; the library's laws do not read the branches)
+///   contact_kinematics v^c = v_i + ω_i ẑ×(x_c − x_i) − v_w n̂ (the wall moves along its normal only), vn = v^c·n̂
+///                      (> 0 approaching the wall), vt = v^c·t̂, m_eff = m_i (the limit of (1/m_i + 1/m_j)⁻¹
+///                      for m_j → ∞, taken as the body's mass column, not 1/inv_mass)
+///
+/// and F_i = −fn·n̂ − ft·t̂ at x_c, τ_i = (x_c − x_i) × F_i. The default law, contact::frictionless_law with
+/// kn, γn and the L floor min_length (make_frictionless_law(kn, γn, min_length)), gives
+///     fn = kn·A / max(L, min_length) + γn·m_i·v_n,   ft = 0,
+/// today's frictionless wall bit for bit (tests/unit/boundary/biaxial_walls_test.cpp runs it against a copy of
+/// the former code). As in the paper's contact law the dashpot is not clipped, so fn may briefly be negative
+/// while a polygon leaves a wall. Bodies with zero inverse mass and inverse inertia (fixed bodies) are ignored.
+///
+/// **Histories.** The walls own the law's per-contact history (history_type{} = a fresh contact), keyed by
+/// (body, side) and carried from one force evaluation to the next like the engine's contact_table: a wall
+/// contact present in consecutive evaluations keeps it, one that opens (no area beyond the line) loses it. A
+/// second evaluation at the same sim.time() (the engine's initial force evaluation, or add_forces called by
+/// hand) starts again from the histories the first one started from, so that a step commits them once. The
+/// hooks receive no dt: the law is called with dt = the time since the previous evaluation, i.e. the previous
+/// step's dt (the same for a run at constant dt, to the rounding of t), and dt = 0 in the driver's first
+/// evaluation, so a tangential spring at a wall starts loading one step late. A copy of the driver copies them
+/// (a checkpoint does not hold the walls: save and restore a copy of the driver with it).
+///
+/// **Servo walls** (wall_control::servo) have no inertia: their outward speed is gain·(σ_e − σ_target), with σ_e
+/// the elastic stress Σ fn_elastic / length(side), fn_elastic being the elastic part the law reports (the
+/// ContactLaw contract: fn − fn_elastic is its dashpot). The dashpots are left out of the measurement on
+/// purpose: with them the wall's own velocity feeds back through γn·m·v_n (loop gain ~ gain·γn·m·n_contacts/
+/// length), which made a 5 × 5 sample oscillate from gain 0.1 ℓ/(kn·t_s) up; without them it was measured
+/// stable up to gain·kn·dt/ℓ ≈ 1 (docs). At rest both measures agree.
 ///
 /// Timing: begin_step(sim) (after the predictor) advances the walls from the driver's clock to sim.time(),
 /// the time at the start of the step, and add_forces(sim) measures the walls' forces at the predicted
@@ -44,12 +79,19 @@ namespace polygrain::boundary {
 /// one step (a position error of v_w·dt); the hooks do not receive dt. The clock starts at the first
 /// begin_step; a simulation whose time goes backwards (a checkpoint loaded without restoring this driver,
 /// which the checkpoint does not contain) is refused. A copy of the simulation copies the walls.
-template <class S = double>
+template <class S = double, class WallLaw = contact::frictionless_law<S>>
 class biaxial_walls {
+  static_assert(contact::check_contact_law<WallLaw>());
+  static_assert(std::is_same_v<typename WallLaw::scalar_type, S>,
+                "biaxial_walls<S, WallLaw>: the wall law's scalar_type must be S");
+
  public:
   using scalar_type = S;
   using point_type = vec2<S>;
   using control_type = wall_control<S>;
+  using law_type = WallLaw;
+  /// The wall law's per-contact state, kept by the walls for each (body, side) in contact.
+  using history_type = typename WallLaw::history_type;
 
   /// One polygon–wall interaction of the last force evaluation.
   struct wall_contact {
@@ -59,16 +101,26 @@ class biaxial_walls {
     S length{};           ///< L: chord of the wall's line inside the polygon (before the min_length floor)
     point_type point{};   ///< x_c: centroid of the part beyond the line, where the force acts
     point_type branch{};  ///< x_c − x_i
-    S fn_elastic{};       ///< kn·A / max(L, min_length)
-    S fn{};               ///< fn_elastic + γn·m_i·v_n; the force on the body is −fn·n̂
+    S fn_elastic{};       ///< the law's elastic normal part (default law: kn·A / max(L, min_length))
+    S fn{};               ///< the law's total normal force (default: fn_elastic + γn·m_i·v_n); on the body −fn·n̂
+    S ft_elastic{};       ///< the law's elastic tangential part (0 for the default, frictionless law)
+    S ft{};               ///< the law's total tangential force; on the body −ft·t̂, t̂ = ẑ × n̂
+    bool sliding = false;  ///< the law's Coulomb cap was active
   };
 
-  /// The box from lower = (x_min, y_min) to upper = (x_max, y_max), every wall fixed. kn (the wall stiffness,
-  /// Pa like the contact law's) finite > 0, gamma_n (1/s) finite ≥ 0, min_length (the floor of L, a length:
-  /// pass 1e-9·ℓ) finite > 0. Throws invalid_argument naming the first bad value.
+  /// The box from lower = (x_min, y_min) to upper = (x_max, y_max), every wall fixed, with the default law:
+  /// kn (the wall stiffness, Pa like the contact law's) finite > 0, gamma_n (1/s) finite ≥ 0, min_length (the
+  /// floor of L, a length: pass 1e-9·ℓ) finite > 0. Throws invalid_argument naming the first bad value.
+  template <class L = WallLaw, std::enable_if_t<std::is_same_v<L, contact::frictionless_law<S>>, int> = 0>
   biaxial_walls(point_type const& lower, point_type const& upper, S kn, S gamma_n, S min_length = S(1e-9))
-      : m_kn(contact::detail::require_positive("biaxial_walls", "kn", kn)),
-        m_gamma_n(contact::detail::require_nonnegative("biaxial_walls", "gamma_n", gamma_n)),
+      : biaxial_walls(lower, upper, default_law(kn, gamma_n, min_length), min_length) {}
+
+  /// The box from lower to upper, every wall fixed, with `law` at the walls (e.g. the grains' own
+  /// contact::paper_law for frictional walls). min_length (finite > 0) floors the chord L handed to the law as
+  /// contact_geometry::length (the contract wants L > 0; the law applies its own floor too). Throws
+  /// invalid_argument naming the first bad value.
+  biaxial_walls(point_type const& lower, point_type const& upper, WallLaw law, S min_length = S(1e-9))
+      : m_law(std::move(law)),
         m_min_length(contact::detail::require_positive("biaxial_walls", "min_length", min_length)) {
     if (!lower.allFinite() || !upper.allFinite() || !(lower.x() < upper.x()) || !(lower.y() < upper.y()))
       throw invalid_argument(polygrain::detail::concat(
@@ -102,8 +154,14 @@ class biaxial_walls {
     m_control[w] = m_control[w].with_target_stress(target_stress);
   }
 
-  S kn() const noexcept { return m_kn; }
-  S gamma_n() const noexcept { return m_gamma_n; }
+  /// The wall law (the Calvetti mode at the walls, say: law() = contact::make_no_slip(law())).
+  WallLaw const& law() const noexcept { return m_law; }
+  WallLaw& law() noexcept { return m_law; }
+  /// The wall law's normal stiffness and normal damping rate, from its rates() (contact::has_rates_v; the
+  /// default law's kn and γn exactly).
+  S kn() const { return rates().kn; }
+  S gamma_n() const { return rates().gamma_n; }
+  /// The floor of the chord L handed to the law.
   S min_length() const noexcept { return m_min_length; }
 
   // ---- state ---------------------------------------------------------------------------------------------
@@ -126,9 +184,14 @@ class biaxial_walls {
   S elastic_force(wall_side side) const noexcept { return m_elastic_force[wall_index(side)]; }
   /// elastic_force(side) / length(side): what a servo wall controls (see the class comment).
   S elastic_stress(wall_side side) const noexcept { return elastic_force(side) / length(side); }
+  /// Σ ft over the wall's contacts at the last force evaluation: the tangential force of the bodies on the
+  /// wall along its t̂ = ẑ × n̂ (0 with the default, frictionless law).
+  S tangential_force(wall_side side) const noexcept { return m_tangential_force[wall_index(side)]; }
   std::size_t contact_count(wall_side side) const noexcept { return m_count[wall_index(side)]; }
   /// Every polygon–wall interaction of the last force evaluation, by body then side.
   std::vector<wall_contact> const& contacts() const noexcept { return m_contacts; }
+  /// The law's history of contacts()[c] after the last force evaluation (what the next one continues from).
+  history_type const& history(std::size_t c) const noexcept { return m_table.history(c); }
   /// The driver's clock: the simulation time the walls were last advanced to (0 before the first step).
   S time() const noexcept { return m_clock; }
 
@@ -187,15 +250,33 @@ class biaxial_walls {
   }
 
   /// Adds the wall forces and torques to sim.bodies().f and .tau, records the contacts and the force of every
-  /// wall, then sets each servo's velocity from its measured stress. Throws numerical_error if a polygon lies
-  /// wholly beyond a wall (it escaped: the time step or the wall velocity is too large).
+  /// wall, then sets each servo's velocity from its measured elastic stress. Throws numerical_error if a polygon
+  /// lies wholly beyond a wall (it escaped: the time step or the wall velocity is too large), invalid_argument
+  /// if sim.time() is before the previous evaluation (a checkpoint loaded without restoring this driver).
   template <class Sim>
   void add_forces(Sim& sim) {
+    S const t = sim.time();
+    if (m_evaluated && !(t >= m_evaluated_time))
+      throw invalid_argument(polygrain::detail::concat(
+          "biaxial_walls::add_forces: the simulation's time ", t, " is before the walls' last force evaluation at ",
+          m_evaluated_time, "; a checkpoint does not hold the walls: restore a copy of the driver with it"));
+    if (m_evaluated && t == m_evaluated_time) {
+      // The same step again: start from the histories the previous evaluation started from, with its dt.
+      if constexpr (stores_history) m_table = m_table_before;
+    } else {
+      if constexpr (stores_history) m_table_before = m_table;
+      m_law_dt = m_evaluated ? t - m_evaluated_time : S(0);
+      m_evaluated = true;
+      m_evaluated_time = t;
+    }
     auto& b = sim.bodies();
     m_contacts.clear();
+    m_keys.clear();
     m_force.fill(S(0));
     m_elastic_force.fill(S(0));
+    m_tangential_force.fill(S(0));
     m_count.fill(0);
+    // Geometry first, so that the histories can be carried by key before the law runs.
     for (std::size_t i = 0; i < b.size(); ++i) {
       if (b.inv_mass[i] == 0 && b.inv_inertia[i] == 0) continue;
       S const radius = sim.shape_of(i).radius();
@@ -210,18 +291,46 @@ class biaxial_walls {
         c.body = i;
         c.side = side;
         c.branch = c.point - b.x[i];
-        point_type const vc = b.v[i] + b.omega[i] * perp(c.branch);
-        S const vn = sign * (vc[axis] - m_velocity[w]);
-        c.fn_elastic = m_kn * c.area / std::max(c.length, m_min_length);
-        c.fn = c.fn_elastic + m_gamma_n * b.mass[i] * vn;
-        point_type const F = force_vector(c);
-        b.f[i] += F;
-        b.tau[i] += cross(c.branch, F);
-        m_force[w] += c.fn;
-        m_elastic_force[w] += c.fn_elastic;
-        ++m_count[w];
         m_contacts.push_back(c);
+        m_keys.push_back(wall_key(i, side));  // ascending: bodies in order, sides in order
       }
+    }
+    m_table.update(m_keys);
+    for (std::size_t n = 0; n < m_contacts.size(); ++n) {
+      wall_contact& c = m_contacts[n];
+      std::size_t const i = c.body, w = wall_index(c.side);
+      auto const axis = Eigen::Index(wall_axis(c.side)), other = 1 - axis;
+      S const sign = S(wall_outward_sign(c.side));
+      S const tangent_sign = axis == 0 ? sign : -sign;  // t̂ = ẑ × n̂ = tangent_sign · (unit vector of `other`)
+      contact::contact_geometry<S> g;
+      g.normal = point_type::Zero();
+      g.normal[axis] = sign;
+      g.tangent = point_type::Zero();
+      g.tangent[other] = tangent_sign;
+      g.point = c.point;
+      g.branch_i = c.branch;
+      g.branch_j = point_type::Zero();
+      g.branch_j[axis] = c.point[axis] - m_position[w];
+      g.area = c.area;
+      g.length = std::max(c.length, m_min_length);
+      point_type const vc = b.v[i] + b.omega[i] * perp(c.branch);
+      contact::contact_kinematics<S> k;
+      k.vn = sign * (vc[axis] - m_velocity[w]);
+      k.vt = tangent_sign * vc[other];
+      k.m_eff = b.mass[i];
+      contact::contact_force<S> const f = m_law(g, k, m_table.history(n), m_law_dt);
+      c.fn_elastic = f.fn_elastic;
+      c.fn = f.fn;
+      c.ft_elastic = f.ft_elastic;
+      c.ft = f.ft;
+      c.sliding = f.sliding;
+      point_type const F = force_vector(c);
+      b.f[i] += F;
+      b.tau[i] += cross(c.branch, F);
+      m_force[w] += c.fn;
+      m_elastic_force[w] += c.fn_elastic;
+      m_tangential_force[w] += c.ft;
+      ++m_count[w];
     }
     for (wall_side const side : wall_sides) {
       std::size_t const w = wall_index(side);
@@ -231,10 +340,38 @@ class biaxial_walls {
   }
 
  private:
-  // −fn·n̂ with n̂ the outward normal of c.side.
+  static constexpr bool stores_history = !std::is_empty_v<history_type>;
+
+  // The table key of the contact of `body` with wall `side`: ascending in (body, side).
+  static contact::pair_key wall_key(std::size_t body, wall_side side) noexcept {
+    return (contact::pair_key(body) << 2) | contact::pair_key(wall_index(side));
+  }
+
+  static contact::frictionless_law<S> default_law(S kn, S gamma_n, S min_length) {
+    contact::detail::require_positive("biaxial_walls", "kn", kn);
+    contact::detail::require_nonnegative("biaxial_walls", "gamma_n", gamma_n);
+    contact::detail::require_positive("biaxial_walls", "min_length", min_length);
+    return contact::make_frictionless_law(kn, gamma_n, min_length);
+  }
+
+  contact::contact_rates<S> rates() const {
+    static_assert(contact::has_rates_v<WallLaw>,
+                  "biaxial_walls::kn()/gamma_n(): the wall law has no rates() member (docs/concepts/contact_law.md, "
+                  "\"Optional: rates\"); read its parameters from law() instead");
+    if constexpr (contact::has_rates_v<WallLaw>)
+      return m_law.rates();
+    else
+      return {};
+  }
+
+  // −fn·n̂ − ft·t̂ with n̂ the outward normal of c.side. The tangential term is added only when ft ≠ 0, so that a
+  // frictionless wall's force is exactly the former −fn·n̂ (no signed zero from 0·t̂ reaches the body's force).
   static point_type force_vector(wall_contact const& c) {
+    auto const axis = Eigen::Index(wall_axis(c.side));
+    S const sign = S(wall_outward_sign(c.side));
     point_type F = point_type::Zero();
-    F[Eigen::Index(wall_axis(c.side))] = -S(wall_outward_sign(c.side)) * c.fn;
+    F[axis] = -sign * c.fn;
+    if (c.ft != 0) F[1 - axis] = -(axis == 0 ? sign : -sign) * c.ft;
     return F;
   }
 
@@ -282,15 +419,30 @@ class biaxial_walls {
     return true;
   }
 
+  WallLaw m_law;
+  S m_min_length;
   std::array<control_type, 4> m_control{};
-  std::array<S, 4> m_position{}, m_velocity{}, m_force{}, m_elastic_force{};
+  std::array<S, 4> m_position{}, m_velocity{}, m_force{}, m_elastic_force{}, m_tangential_force{};
   std::array<S, 4> m_anchor_position{}, m_anchor_time{};
   std::array<std::size_t, 4> m_count{};
-  S m_kn, m_gamma_n, m_min_length;
   S m_clock = 0;
   bool m_started = false;
+  // The last force evaluation: its time, the dt it handed the law, and the histories it started from.
+  bool m_evaluated = false;
+  S m_evaluated_time = 0;
+  S m_law_dt = 0;
   std::vector<wall_contact> m_contacts;
+  std::vector<contact::pair_key> m_keys;
+  contact::contact_table<history_type> m_table, m_table_before;
   std::vector<point_type> m_scratch;
 };
+
+/// biaxial_walls(lower, upper, law[, min_length]) deduces S and the wall law from the law.
+template <class Law, class = std::enable_if_t<contact::is_contact_law_v<Law>>>
+biaxial_walls(vec2<typename Law::scalar_type> const&, vec2<typename Law::scalar_type> const&, Law)
+    -> biaxial_walls<typename Law::scalar_type, Law>;
+template <class Law, class = std::enable_if_t<contact::is_contact_law_v<Law>>>
+biaxial_walls(vec2<typename Law::scalar_type> const&, vec2<typename Law::scalar_type> const&, Law,
+              typename Law::scalar_type) -> biaxial_walls<typename Law::scalar_type, Law>;
 
 }  // namespace polygrain::boundary
