@@ -301,36 +301,49 @@ class simulation {
 
   void find_candidate_pairs() { m_broad_phase.find_pairs(m_bodies.x, m_radius, m_candidates); }
 
-  // Narrow phase: the overlap of every candidate pair; n̂ ⟂ C oriented from i to j (docs/model.md §1.3).
-  void find_contacts() {
-    m_keys.clear();
-    m_contacts.clear();
-    for (auto const key : m_candidates) {
+  // The narrow phase, shared by the step (find_contacts) and the advisor (contact_levers): the overlap of every
+  // candidate pair of `world` whose bodies are not both of prescribed motion, with its contact length and the
+  // normal n̂ ⟂ C oriented from i to j (docs/model.md §1.3), handed to visit(key, i, j, overlap, length, n̂).
+  template <class Visit>
+  void for_each_overlap(std::vector<point_type> const& world, std::vector<contact::pair_key> const& candidates,
+                        Overlap& overlap, Visit&& visit) const {
+    for (auto const key : candidates) {
       std::uint32_t const i = contact::first_of(key), j = contact::second_of(key);
       if (m_bodies.inv_mass[i] == 0 && m_bodies.inv_mass[j] == 0 && m_bodies.inv_inertia[i] == 0 &&
           m_bodies.inv_inertia[j] == 0)
         continue;  // two bodies of prescribed motion: nothing to compute
-      auto const a = world_vertices(i), b = world_vertices(j);
-      auto const ov = m_overlap(a.data, a.count, b.data, b.count);
+      auto const ov = overlap(world.data() + m_offset[i], std::size_t(m_offset[i + 1] - m_offset[i]),
+                              world.data() + m_offset[j], std::size_t(m_offset[j + 1] - m_offset[j]));
       if (!ov) continue;
-      contact_record<S> r;
-      r.key = key;
-      auto& g = r.geometry;
-      g.area = ov->area;
-      g.length = ov->contact_length();
-      g.point = ov->centroid;
-      g.branch_i = ov->centroid - m_bodies.x[i];
-      g.branch_j = ov->centroid - m_bodies.x[j];
-      point_type n = point_type(ov->contact_line.y(), -ov->contact_line.x()) / g.length;
-      S const side = n.dot(g.branch_i);
+      S const length = ov->contact_length();
+      point_type n = point_type(ov->contact_line.y(), -ov->contact_line.x()) / length;
+      S const side = n.dot(point_type(ov->centroid - m_bodies.x[i]));
       if (side < 0 || (side == 0 && n.dot(point_type(m_bodies.x[j] - m_bodies.x[i])) < 0)) n = -n;
-      g.normal = n;
-      g.tangent = perp(n);
-      r.crossings = unsigned(ov->crossing_count());
-      r.line_kind = ov->line_kind;
-      m_keys.push_back(key);
-      m_contacts.push_back(r);
+      visit(key, i, j, *ov, length, n);
     }
+  }
+
+  void find_contacts() {
+    m_keys.clear();
+    m_contacts.clear();
+    for_each_overlap(m_world, m_candidates, m_overlap,
+                     [&](contact::pair_key key, std::uint32_t i, std::uint32_t j, auto const& ov, S length,
+                         point_type const& n) {
+                       contact_record<S> r;
+                       r.key = key;
+                       auto& g = r.geometry;
+                       g.area = ov.area;
+                       g.length = length;
+                       g.point = ov.centroid;
+                       g.branch_i = ov.centroid - m_bodies.x[i];
+                       g.branch_j = ov.centroid - m_bodies.x[j];
+                       g.normal = n;
+                       g.tangent = perp(n);
+                       r.crossings = unsigned(ov.crossing_count());
+                       r.line_kind = ov.line_kind;
+                       m_keys.push_back(key);
+                       m_contacts.push_back(r);
+                     });
   }
 
   // Every contact through the law, and the forces and torques on both bodies: force on i F = −fn n̂ − ft t̂ at
@@ -381,14 +394,11 @@ class simulation {
     broad.find_pairs(m_bodies.x, m_radius, candidates);
     std::vector<contact_lever<S>> levers;
     Overlap overlap = m_overlap;
-    for (auto const key : candidates) {
-      std::uint32_t const i = contact::first_of(key), j = contact::second_of(key);
-      auto const ov = overlap(world.data() + m_offset[i], std::size_t(m_offset[i + 1] - m_offset[i]),
-                              world.data() + m_offset[j], std::size_t(m_offset[j + 1] - m_offset[j]));
-      if (!ov || !(ov->contact_length() > 0)) continue;
-      point_type const n = point_type(ov->contact_line.y(), -ov->contact_line.x()) / ov->contact_length();
-      levers.push_back({i, j, n, ov->centroid - m_bodies.x[i], ov->centroid - m_bodies.x[j]});
-    }
+    for_each_overlap(world, candidates, overlap,
+                     [&](contact::pair_key, std::uint32_t i, std::uint32_t j, auto const& ov, S length,
+                         point_type const& n) {
+                       if (length > 0) levers.push_back({i, j, n, ov.centroid - m_bodies.x[i], ov.centroid - m_bodies.x[j]});
+                     });
     return levers;
   }
 
