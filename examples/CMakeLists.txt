@@ -1,28 +1,71 @@
-# One program per figure or table of the paper, plus teaching examples. Each examples/<name>.cpp becomes the
-# executable <name>, and a ctest smoke test runs it at smoke fidelity (the tiny preset: every code path in
-# seconds; the geometry examples treat it as quick) into the build tree.
+# SPDX-License-Identifier: MIT
+# One program per figure or table of the paper, plus teaching examples: a CMake project of its own that uses polygrain
+# the way a user's project does, so that every example is also a consumer test and a template to copy.
+#   standalone: cmake -S examples -B build/ex -DCMAKE_PREFIX_PATH=<where polygrain is installed>
+#   in polygrain's own build (POLYGRAIN_BUILD_EXAMPLES, on by default there): add_subdirectory(examples)
+# Nothing here may refer to polygrain's source or build tree: the library comes from polygrain::polygrain alone, and
+# the only include folder added is this one (for common/*.hpp, the examples' shared helpers).
+cmake_minimum_required(VERSION 3.21...3.25) # 3.21: PROJECT_IS_TOP_LEVEL
+project(polygrain_examples LANGUAGES CXX)
+
+# Inside polygrain's build the target already exists (and an installed copy must not shadow the tree being built).
+if(NOT TARGET polygrain::polygrain)
+  find_package(polygrain 0.1 CONFIG REQUIRED)
+endif()
+
+# The figure examples run minutes to hours: an unoptimised build by accident would be far slower still.
+get_property(_polygrain_examples_multi_config GLOBAL PROPERTY GENERATOR_IS_MULTI_CONFIG)
+if(PROJECT_IS_TOP_LEVEL AND NOT _polygrain_examples_multi_config AND NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type (the examples default to Release)" FORCE)
+endif()
+
+# Within polygrain's build the examples get polygrain's own warning flags (cmake/polygrainWarnings.cmake); on their
+# own, the usual strict set. -Wmaybe-uninitialized is off for g++ in both: at -O2 it fires inside Boost.Geometry and
+# Eigen, inlined from polygrain's overlap code (a false positive), even though the installed headers are SYSTEM.
+function(polygrain_examples_set_warnings target)
+  if(COMMAND polygrain_set_warnings)
+    polygrain_set_warnings(${target} BOOST_OVERLAY)
+  elseif(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+    endif()
+  elseif(MSVC)
+    target_compile_options(${target} PRIVATE /W4)
+  endif()
+endfunction()
+
+if(PROJECT_IS_TOP_LEVEL)
+  enable_testing()
+endif()
+
+# Each examples/<name>.cpp becomes the executable <name>, and a ctest smoke test runs it at smoke fidelity (the tiny
+# preset: every code path in seconds; the geometry examples treat it as quick) into this build tree.
 file(GLOB polygrain_examples CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(src IN LISTS polygrain_examples)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE polygrain::polygrain)
-  polygrain_set_warnings(${name} BOOST_OVERLAY)
+  polygrain_examples_set_warnings(${name})
   add_test(NAME example.${name}
-           COMMAND ${name} --fidelity smoke --out ${PROJECT_BINARY_DIR}/example-out/${name})
+           COMMAND ${name} --fidelity smoke --out ${CMAKE_CURRENT_BINARY_DIR}/example-out/${name})
 endforeach()
 
-# The reproduction runner on the tiny preset: every figure example at smoke fidelity through
-# scripts/reproduce.sh (gnuplot included) and scripts/report.sh, which fails if an example fails, draws no figure or
-# writes no summary.json. The smoke grid has too few states for some fits, so their NaN is allowed here (and
-# counted in the report); at quick and paper fidelity a non-finite compared number fails the run. Not a timing test.
+# The reproduction runner on the tiny preset: every figure example at smoke fidelity through scripts/reproduce.sh
+# (gnuplot included) and scripts/report.sh, which fails if an example fails, draws no figure or writes no
+# summary.json. The smoke grid has too few states for some fits, so their NaN is allowed here (and counted in the
+# report); at quick and paper fidelity a non-finite compared number fails the run. Not a timing test. The runner
+# sits beside this folder in polygrain's repository; a copy of examples/ without it just has no such test.
+get_filename_component(_polygrain_repository ${CMAKE_CURRENT_SOURCE_DIR} DIRECTORY)
+set(_polygrain_reproduce ${_polygrain_repository}/scripts/reproduce.sh)
 find_program(POLYGRAIN_BASH bash)
 find_program(POLYGRAIN_GNUPLOT gnuplot)
-if(POLYGRAIN_BASH AND POLYGRAIN_GNUPLOT)
+if(EXISTS ${_polygrain_reproduce} AND POLYGRAIN_BASH AND POLYGRAIN_GNUPLOT)
   add_test(NAME reproduction.smoke
-           COMMAND ${POLYGRAIN_BASH} ${PROJECT_SOURCE_DIR}/scripts/reproduce.sh
-                   --examples-dir ${CMAKE_CURRENT_BINARY_DIR} --out-root ${PROJECT_BINARY_DIR}/reproduction-smoke
+           COMMAND ${POLYGRAIN_BASH} ${_polygrain_reproduce}
+                   --examples-dir ${CMAKE_CURRENT_BINARY_DIR} --out-root ${CMAKE_CURRENT_BINARY_DIR}/reproduction-smoke
                    --fidelity smoke --threads 2
-           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+           WORKING_DIRECTORY ${_polygrain_repository})
   set_tests_properties(reproduction.smoke PROPERTIES ENVIRONMENT "POLYGRAIN_SKIP_SETUP=1;POLYGRAIN_REPORT_ALLOW_NONFINITE=1" TIMEOUT 900)
 endif()

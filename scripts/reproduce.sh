@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # The README's main command, the reproduction runner: installs what is missing (scripts/setup.sh), builds the
-# examples in Release (build/release), runs every figure and table example (examples/fig*.cpp, table*.cpp) and the
-# two protocol examples the paper quotes numbers from (biaxial_calibration, rate_check) into out/<name>/, renders
+# examples in Release the way a user's project uses polygrain (polygrain installed into the prefix
+# build/reproduce/stage, then examples/ built as a project of its own against it with find_package, in
+# build/reproduce/examples), runs every figure and table example (examples/fig*.cpp, table*.cpp) and the two protocol
+# examples the paper quotes numbers from (biaxial_calibration, rate_check) into out/<name>/, renders
 # examples/figures/<name>.gp with gnuplot, and writes out/report.md and out/summary.json (scripts/report.sh).
 #
 # The figure examples of Figs. 4–14 share one run of the stress-state grid, cached in out/state-grid-*/: the first
@@ -35,11 +37,36 @@ while (($# > 0)); do
 done
 ((threads_given)) || args+=(--threads "$(nproc 2>/dev/null || echo 1)")
 
+# build_examples_against_stage: install polygrain (header-only: configuring is all its build does) into the stage
+# prefix, then configure and build examples/ against it. Incremental: cmake --install copies only the headers that
+# changed and keeps their time stamps, so an unchanged tree rebuilds no example.
+build_examples_against_stage() {
+  local lib_build=build/reproduce/polygrain examples_build=build/reproduce/examples
+  local stage="$polygrain_root/build/reproduce/stage" started=$SECONDS
+  polygrain_configure_build "$lib_build" -DPOLYGRAIN_BUILD_EXAMPLES=OFF -DPOLYGRAIN_BUILD_TESTS=OFF
+  polygrain_log "installing polygrain into $stage"
+  cmake --install "$lib_build" --prefix "$stage" >"$lib_build/install.log" ||
+    polygrain_die "cmake --install $lib_build failed (see $lib_build/install.log)"
+  # A header deleted or renamed in the tree must not linger in the stage, where it would hide a broken include.
+  local stale
+  mapfile -t stale < <(comm -23 <(find "$stage" -type f | LC_ALL=C sort) \
+                                <(LC_ALL=C sort "$lib_build/install_manifest.txt"))
+  if ((${#stale[@]} > 0)); then
+    polygrain_log "removing ${#stale[@]} file(s) of an earlier install from the stage: ${stale[*]}"
+    rm -f -- "${stale[@]}"
+  fi
+  polygrain_log "configuring $examples_build (examples/ against the stage, with find_package)"
+  cmake -S examples -B "$examples_build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$stage" ||
+    polygrain_die "cmake configure of $examples_build failed"
+  polygrain_log "building $examples_build with $polygrain_jobs jobs"
+  cmake --build "$examples_build" -j"$polygrain_jobs" || polygrain_die "build of $examples_build failed"
+  polygrain_log "polygrain installed and the examples built in $((SECONDS - started)) s"
+  exe_dir="$examples_build"
+}
+
 if [[ -z "$exe_dir" ]]; then
   polygrain_setup
-  build=build/release
-  polygrain_configure_build "$build" -DPOLYGRAIN_BUILD_EXAMPLES=ON -DPOLYGRAIN_BUILD_TESTS=OFF
-  exe_dir="$build/examples"
+  build_examples_against_stage
 fi
 
 shopt -s nullglob

@@ -31,6 +31,36 @@ add_test(NAME package.find_package
                  --test-command ${CMAKE_CTEST_COMMAND} --output-on-failure -C $<CONFIG>)
 set_tests_properties(package.find_package PROPERTIES FIXTURES_REQUIRED polygrain_stage)
 
+# examples/ is a CMake project of its own that finds polygrain like a user's project. Here a copy of it (so that no
+# path into this repository resolves) is configured against the installed stage, and three of its examples are
+# built and run at smoke fidelity: the two cheapest to compile and one on the shared state grid (common/, the
+# protocol, the probes). Not all of them: that would add minutes of compiling to each suite that already builds them
+# in-tree, and scripts/reproduce.sh builds every one through this same path. Only where the examples are built at
+# all (not in the sanitizer suite).
+if(POLYGRAIN_BUILD_EXAMPLES)
+  set(_examples_copy ${CMAKE_CURRENT_BINARY_DIR}/examples-copy)
+  set(_examples_built two_polygons_collide table1_loading_modes fig07_young_modulus)
+  add_test(NAME package.examples_copy
+           COMMAND ${CMAKE_COMMAND} -DFROM=${PROJECT_SOURCE_DIR}/examples -DTO=${_examples_copy}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/copy_tree.cmake)
+  set_tests_properties(package.examples_copy PROPERTIES FIXTURES_SETUP polygrain_examples_copy)
+  set(_build_targets)
+  foreach(_target IN LISTS _examples_built)
+    list(APPEND _build_targets --build-target ${_target})
+  endforeach()
+  list(JOIN _examples_built "|" _examples_regex)
+  add_test(NAME package.examples_standalone
+           COMMAND ${CMAKE_CTEST_COMMAND}
+                   --build-and-test ${_examples_copy} ${CMAKE_CURRENT_BINARY_DIR}/examples-build
+                   ${_build_and_test} --build-config $<CONFIG> ${_build_targets}
+                   --build-options ${_consumer_options} -DCMAKE_PREFIX_PATH=${_stage}
+                                   -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF
+                   --test-command ${CMAKE_CTEST_COMMAND} --output-on-failure -C $<CONFIG> --no-tests=error
+                                  -R "^example\\.(${_examples_regex})$")
+  set_tests_properties(package.examples_standalone PROPERTIES
+                       FIXTURES_REQUIRED "polygrain_stage;polygrain_examples_copy" TIMEOUT 900)
+endif()
+
 add_test(NAME package.add_subdirectory
          COMMAND ${CMAKE_CTEST_COMMAND}
                  --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/add_subdirectory
