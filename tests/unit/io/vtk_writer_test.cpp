@@ -334,6 +334,19 @@ TEST_CASE("io: vtk walls file has the four walls spanning the box with their sta
   CHECK(f.arrays.at("force")[0] < 0);                         // pushes the left wall along −x̂
 }
 
+TEST_CASE("io: vtk walls file of float walls holds the same structure in double", "[io][vtk]") {
+  boundary::biaxial_walls<float> walls({0.f, 0.f}, {2.5f, 1.5f}, 1.f, 0.f);
+  walls.set_control(wall_side::left, boundary::wall_control<float>::prescribed_velocity(0.125f));
+  std::stringstream s;
+  polygrain::io::write_vtk_walls(s, walls, 0.5);
+  auto const f = read_vtk(s);
+  REQUIRE(f.cells.size() == 4);
+  CHECK(f.fields.at("width") == 2.5);
+  CHECK(f.arrays.at("position") == std::vector<double>{0, 2.5, 0, 1.5});
+  CHECK(f.arrays.at("velocity")[0] == 0.125);
+  CHECK(f.arrays.at("control")[0] == 1);
+}
+
 TEST_CASE("io: vtk contour file is the loaded contour as one closed polyline with the force per segment",
           "[io][vtk]") {
   auto const sim = contour_scene();
