@@ -33,13 +33,13 @@ set_tests_properties(package.find_package PROPERTIES FIXTURES_REQUIRED polygrain
 
 # examples/ is a CMake project of its own that finds polygrain like a user's project. Here a copy of it (so that no
 # path into this repository resolves) is configured against the installed stage, and three of its examples are
-# built and run at smoke fidelity: the two cheapest to compile and one on the shared state grid (common/, the
-# protocol, the probes). Not all of them: that would add minutes of compiling to each suite that already builds them
-# in-tree, and scripts/reproduce.sh builds every one through this same path. Only where the examples are built at
-# all (not in the sanitizer suite).
+# built and run at smoke fidelity: the two cheapest to compile (3 s and 6 s on 2 cores) and one on the shared state
+# grid (common/, the protocol, the probes; 48 s). Not all of them: that is 7-8 CPU-minutes of compiling on top of each
+# suite's in-tree build of the same examples, and scripts/reproduce.sh builds every one through this same path. Only
+# where the examples are built at all (not in the sanitizer suite).
 if(POLYGRAIN_BUILD_EXAMPLES)
   set(_examples_copy ${CMAKE_CURRENT_BINARY_DIR}/examples-copy)
-  set(_examples_built two_polygons_collide table1_loading_modes fig07_young_modulus)
+  set(_examples_built table1_loading_modes fig02_contact_line fig07_young_modulus)
   add_test(NAME package.examples_copy
            COMMAND ${CMAKE_COMMAND} -DFROM=${PROJECT_SOURCE_DIR}/examples -DTO=${_examples_copy}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/copy_tree.cmake)
