@@ -52,8 +52,8 @@ namespace polygrain::boundary {
 /// and F_i = −fn·n̂ − ft·t̂ at x_c, τ_i = (x_c − x_i) × F_i. The default law, contact::frictionless_law with
 /// kn, γn and the L floor min_length (make_frictionless_law(kn, γn, min_length)), gives
 ///     fn = kn·A / max(L, min_length) + γn·m_i·v_n,   ft = 0,
-/// today's frictionless wall bit for bit (tests/unit/boundary/biaxial_walls_test.cpp runs it against a copy of
-/// the former code). As in the paper's contact law the dashpot is not clipped, so fn may briefly be negative
+/// the driver's former built-in frictionless wall bit for bit (tests/unit/boundary/biaxial_walls_law_test.cpp
+/// runs it against a copy of the former code). As in the paper's contact law the dashpot is not clipped, so fn may briefly be negative
 /// while a polygon leaves a wall. Bodies with zero inverse mass and inverse inertia (fixed bodies) are ignored.
 ///
 /// **Histories.** The walls own the law's per-contact history (history_type{} = a fresh contact), keyed by
