@@ -33,6 +33,7 @@
 #include "polygrain/contact/contact_kinematics.hpp"
 #include "polygrain/contact/contact_law.hpp"
 #include "polygrain/contact/contact_law_part.hpp"
+#include "polygrain/contact/contact_rates.hpp"
 #include "polygrain/contact/contact_table.hpp"
 #include "polygrain/contact/cundall_strack.hpp"
 #include "polygrain/contact/empty_history.hpp"
@@ -102,6 +103,7 @@
 #include "polygrain/io/csv_writer.hpp"
 #include "polygrain/io/json_writer.hpp"
 #include "polygrain/io/progress_meter.hpp"
+#include "polygrain/io/vtk_files.hpp"
 #include "polygrain/io/vtk_writer.hpp"
 
 #include "polygrain/testing/contact_law_conformance.hpp"

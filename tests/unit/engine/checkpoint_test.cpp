@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "catch.hpp"
 #include "support/busy_packing.hpp"
@@ -181,7 +182,7 @@ TEST_CASE("checkpoint: another scalar type, law or integrator is named, the writ
                       Contains("relabelled_paper_law") && Contains("law polygrain::contact::composite_law<"));
   using verlet = polygrain::simulation<contact::paper_law<double>, integrate::velocity_verlet<double>>;
   REQUIRE_THROWS_WITH(load(verlet(busy_packing<double>(5), unit_paper_law<double>())),
-                      Contains("integrator polygrain::integrate::velocity_verlet<double>") &&
+                      Contains("integrator polygrain::integrate::velocity_verlet<double") &&
                           Contains("integrator polygrain::integrate::gear<5"));
 }
 
@@ -215,4 +216,19 @@ TEST_CASE("checkpoint: a type name too long to read back is refused when writing
                                                                       long_named_law(unit_paper_law<double>()));
   std::stringstream ss;
   REQUIRE_THROWS_WITH(sim.save(ss), Contains("write_checkpoint: a type name of ") && Contains("(at most 65536)"));
+}
+
+TEST_CASE("checkpoint: the bytes of an empty state type are written as zeros, not as whatever memory held",
+          "[engine][checkpoint]") {
+  // Two runs of one program wrote different checkpoints of one state: the 1 byte of each empty per-body state
+  // (an integrator without history) was uninitialised memory.
+  struct nothing {};
+  std::vector<nothing> v(5);
+  std::memset(static_cast<void*>(v.data()), 0xAB, v.size());  // what the memory might hold
+  std::ostringstream os;
+  engine::detail::binary_writer w(os);
+  w.array(v);
+  std::string const bytes = os.str();
+  REQUIRE(bytes.size() == 8 + 5);
+  CHECK(bytes.substr(8) == std::string(5, '\0'));
 }

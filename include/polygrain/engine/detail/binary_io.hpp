@@ -27,7 +27,16 @@ class binary_writer {
   void array(std::vector<T> const& v) {
     static_assert(std::is_trivially_copyable_v<T>);
     value(std::uint64_t(v.size()));
-    if (!v.empty()) bytes(v.data(), sizeof(T) * v.size());
+    if (v.empty()) return;
+    if constexpr (std::is_empty_v<T>) {
+      // The byte of an empty type (an integrator or law without state) is never initialised: writing it would
+      // put stack garbage into the file, so that two runs of one program wrote different checkpoints (and
+      // checksums) of the same state. Zeros instead; the reader ignores them.
+      std::vector<unsigned char> const zeros(sizeof(T) * v.size(), 0);
+      bytes(zeros.data(), zeros.size());
+    } else {
+      bytes(v.data(), sizeof(T) * v.size());
+    }
   }
   void bytes(void const* p, std::size_t n) {
     auto const* c = static_cast<unsigned char const*>(p);
