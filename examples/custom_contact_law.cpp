@@ -132,10 +132,10 @@ int main(int argc, char** argv) {
   double const e_ref_half = user::reference_restitution(beta, 5e-6);
   polygrain::testing::contact_law_options kit;
   kit.name = "user::hertz_mindlin_law";
-  kit.kn = k * std::sqrt(0.01 * ell);
+  kit.kn = k * std::sqrt(0.01 * ell);  // secant stiffness at the kit's reference depth 0.01 ℓ
   kit.mu = mu;
   kit.length = ell;
-  kit.restitution = e_ref;
+  kit.restitution = e_ref;             // the law's own restitution, see below
   auto const report = polygrain::testing::check_contact_law(law, kit);
   std::printf("%s", report.summary().c_str());
   std::printf("reference restitution (RK4, h and h/2): %.9f %.9f\n", e_ref, e_ref_half);

@@ -30,7 +30,8 @@ set_tests_properties(docs.model_references docs.model_references_catch_bad docs.
 
 # The C++ blocks of README.md and docs/ (doc_snippets.cmake says how a block is marked):
 #   docs.snippets_marked       every block says how it is compiled (a block without a marker fails);
-#   docs.snippets_catch_bad    the fixture tree with an unmarked block and an unknown harness must fail;
+#   docs.snippets_catch_bad    the fixture tree with an unmarked block, an unknown harness and a drifted quote
+#                              must fail, reporting each;
 #   docs.snippet.<doc>_<k>     block k of <doc>, alone or in its harness (tests/docs/harness/), compiled with
 #                              the tests' warnings and run; its exit code decides. A compile error is a build
 #                              error that names the Markdown file and line (#line directives).
@@ -39,7 +40,7 @@ add_test(NAME docs.snippets_marked
 add_test(NAME docs.snippets_catch_bad
          COMMAND ${CMAKE_COMMAND} -DROOT=${_fixtures}/snippets_bad -P ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_snippets.cmake)
 set_tests_properties(docs.snippets_catch_bad PROPERTIES PASS_REGULAR_EXPRESSION
-  "README.md:4: a C\\+\\+ block without a marker.*docs/guide.md:8: no harness tests/docs/harness/nowhere.cpp.*4 blocks: 1 programs, 1 fragments, 0 quoted, 1 illustrations, 1 unmarked; 2 errors")
+  "README.md:4: a C\\+\\+ block without a marker.*docs/guide.md:8: no harness tests/docs/harness/nowhere.cpp.*docs/guide.md:24: the block is not a verbatim excerpt of src/demo.cpp.*6 blocks: 1 programs, 1 fragments, 2 quoted, 1 illustrations, 1 unmarked; 3 errors")
 set_tests_properties(docs.snippets_marked docs.snippets_catch_bad PROPERTIES LABELS docs)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/doc_snippets.cmake)

@@ -4,8 +4,9 @@
 # (the test that every block is marked).
 #
 # Every ```cpp (or ```c++) block must follow, on the line just above its fence, one marker:
-#   <!-- snippet: <path> -->                 quoted from a file that a test compiles (package.readme_snippet
-#                                            keeps the quote equal to the file); not built again here
+#   <!-- snippet: <path> -->                 quoted from a file that a test compiles (an example, a test): must
+#                                            be a verbatim excerpt of it (its lines, consecutive, indentation
+#                                            aside); not built again here
 #   <!-- doc-test: program -->               a whole program: compiled, linked and run; exit code 0 passes
 #   <!-- doc-test: <harness> -->             a fragment: pasted into tests/docs/harness/<harness>.cpp at its line
 #                                            `// [snippet]` (the harness supplies the includes and the objects
@@ -76,8 +77,23 @@ macro(polygrain_scan_doc_snippets root)
       endif()
       math(EXPR _pds_k "${_pds_k} + 1")
       set(_pds_where "${_pds_doc}:${_pds_line}")
-      if(_pds_marker MATCHES "^<!-- snippet: [^ ]+ -->")
+      if(_pds_marker MATCHES "^<!-- snippet: ([^ ]+) -->")
         math(EXPR _pds_quoted "${_pds_quoted} + 1")
+        # A quote must be a verbatim excerpt of the compiled file: its lines, consecutive, indentation aside.
+        set(_pds_quoted_path "${CMAKE_MATCH_1}")
+        set(_pds_quoted_file "${root}/${_pds_quoted_path}")
+        if(NOT EXISTS "${_pds_quoted_file}")
+          list(APPEND POLYGRAIN_DOC_SNIPPET_ERRORS "${_pds_where}: quotes ${_pds_quoted_path}, which does not exist")
+        else()
+          file(READ "${_pds_quoted_file}" _pds_source)
+          string(REGEX REPLACE "\n[ \t]+" "\n" _pds_source "\n${_pds_source}\n")
+          string(REGEX REPLACE "\n[ \t]+" "\n" _pds_excerpt "\n${_pds_code}")
+          string(FIND "${_pds_source}" "${_pds_excerpt}" _pds_found)
+          if(_pds_found EQUAL -1)
+            list(APPEND POLYGRAIN_DOC_SNIPPET_ERRORS
+                 "${_pds_where}: the block is not a verbatim excerpt of ${_pds_quoted_path} (its lines, consecutive, indentation aside)")
+          endif()
+        endif()
       elseif(_pds_marker MATCHES "^<!-- doc-test: illustration: [^ ].* -->")
         math(EXPR _pds_illustrations "${_pds_illustrations} + 1")
       elseif(_pds_marker MATCHES "^<!-- doc-test: ([a-z0-9_]+) -->")
@@ -113,7 +129,7 @@ macro(polygrain_scan_doc_snippets root)
       else()
         math(EXPR _pds_unmarked "${_pds_unmarked} + 1")
         list(APPEND POLYGRAIN_DOC_SNIPPET_ERRORS
-             "${_pds_where}: a C++ block without a marker on the line above its fence (doc-test: program, <harness> or illustration; see tests/docs/doc_snippets.cmake)")
+             "${_pds_where}: a C++ block without a marker on the line above its fence (doc-test: program, <harness> or illustration, or snippet: <file>: see tests/docs/doc_snippets.cmake)")
       endif()
       # Go on after the closing fence.
       math(EXPR _pds_skip "${_pds_code_at} + ${_pds_end} + 3")
