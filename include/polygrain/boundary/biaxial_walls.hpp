@@ -287,7 +287,13 @@ class biaxial_walls {
         if (sign * (b.x[i][axis] - m_position[w]) + radius <= 0) continue;  // bounding circle inside the box
         auto const vertices = sim.world_vertices(i);
         wall_contact c;
-        if (!clip(vertices.data, vertices.count, side, c)) continue;
+        clip_result const clipped = clip(vertices.data, vertices.count, side, c);
+        if (clipped == clip_result::escaped)
+          throw numerical_error(polygrain::detail::concat(
+              "biaxial_walls::add_forces: body ", i, " at (", b.x[i].x(), ", ", b.x[i].y(),
+              ") lies wholly beyond the ", to_string(side), " wall (at ", m_position[w], ") at step ",
+              sim.step_count() + 1, " (t = ", t, "); it escaped the box: the time step or the wall velocity is too large"));
+        if (clipped == clip_result::apart) continue;
         c.body = i;
         c.side = side;
         c.branch = c.point - b.x[i];
@@ -376,8 +382,10 @@ class biaxial_walls {
   }
 
   // The part of the convex CCW polygon v[0..n) beyond the line of wall `side` (strictly: a vertex on the line
-  // is not beyond it): fills c.area, c.length and c.point and returns true if that part has positive area.
-  bool clip(point_type const* v, std::size_t n, wall_side side, wall_contact& c) {
+  // is not beyond it): fills c.area, c.length and c.point and returns contact if that part has positive area;
+  // escaped if the whole polygon lies beyond the line.
+  enum class clip_result { apart, contact, escaped };
+  clip_result clip(point_type const* v, std::size_t n, wall_side side, wall_contact& c) {
     std::size_t const w = wall_index(side);
     auto const axis = Eigen::Index(wall_axis(side)), other = 1 - axis;
     S const sign = S(wall_outward_sign(side)), line = m_position[w];
@@ -403,20 +411,17 @@ class biaxial_walls {
         ++crossings;
       }
     }
-    if (!beyond) return false;
-    if (crossings < 2)
-      throw numerical_error(polygrain::detail::concat(
-          "biaxial_walls::add_forces: a polygon lies wholly beyond the ", to_string(side), " wall (at ", line,
-          "); it escaped the box: the time step or the wall velocity is too large"));
+    if (!beyond) return clip_result::apart;
+    if (crossings < 2) return clip_result::escaped;  // add_forces names the body, the step and the time
     // Area and centroid relative to the first crossing (the part can be a thin sliver far from the origin).
     point_type const origin = crossing[0];
     for (auto& p : m_scratch) p -= origin;
     auto const m = geometry::detail::compute_area_moments(m_scratch.data(), m_scratch.size(), false);
-    if (!(m.area > 0)) return false;
+    if (!(m.area > 0)) return clip_result::apart;
     c.area = m.area;
     c.length = std::abs(crossing[1][other] - crossing[0][other]);
     c.point = origin + m.centroid;
-    return true;
+    return clip_result::contact;
   }
 
   WallLaw m_law;

@@ -61,7 +61,7 @@ class energy_ledger {
     if (!g.allFinite()) throw invalid_argument("energy_ledger::set_gravity: the field must be finite");
     if (m_observations > 0)
       throw invalid_argument("energy_ledger::set_gravity: set the field before the first observation");
-    m_gravity = g;
+    m_extra_gravity = g;
   }
 
   /// Books the step that sim has just taken with time step dt. external_power: the power (W per unit
@@ -79,7 +79,7 @@ class energy_ledger {
       throw invalid_argument(polygrain::detail::concat(
           "energy_ledger::observe: expected an observation after every step: the last one was after step ",
           m_last_step, ", this one after step ", steps));
-    if (m_observations == 0 && sim.gravity()) m_gravity += *sim.gravity();
+    if (m_observations == 0) m_gravity = m_extra_gravity + sim.gravity().value_or(point_type::Zero());
     auto const& b = sim.bodies();
     auto const& contacts = sim.contacts();
 
@@ -159,12 +159,13 @@ class energy_ledger {
     ++m_observations;
   }
 
-  /// Forgets everything: the next observation becomes the reference.
+  /// Forgets every observation: the next one becomes the reference (and reads sim.gravity() again). Keeps the
+  /// rates and the field given to set_gravity().
   void reset() {
     S const kn = m_kn, kt = m_kt;
-    point_type const g = m_gravity;
+    point_type const extra = m_extra_gravity;
     *this = energy_ledger(contact_rates<S>{kn, kt, S(0), S(0)});
-    m_gravity = g;
+    m_extra_gravity = extra;
   }
 
   std::uint64_t observations() const noexcept { return m_observations; }
@@ -229,7 +230,8 @@ class energy_ledger {
   }
 
   S m_kn, m_kt;
-  point_type m_gravity = point_type::Zero();
+  point_type m_extra_gravity = point_type::Zero();  // set_gravity(): a field not set through the simulation
+  point_type m_gravity = point_type::Zero();        // the whole field, fixed at the first observation
   std::uint64_t m_observations = 0, m_last_step = 0;
   S m_kinetic = 0, m_elastic_n = 0, m_elastic_t = 0;
   S m_kinetic0 = 0, m_elastic_n0 = 0, m_elastic_t0 = 0, m_weight0 = 0;

@@ -348,7 +348,8 @@ TEST_CASE("biaxial_walls: escaped polygons, a collapsed box and a clock going ba
   // The square [0, 1]² lies wholly beyond a left wall at x = 2.
   auto escaped = make_sim(unit_square<double>(), biaxial_walls<double>(pt(2, -5), pt(5, 5), 1.0, 0.0));
   CHECK_THROWS_AS(escaped.step(0.01), polygrain::numerical_error);
-  CHECK_THROWS_WITH(escaped.step(0.01), Contains("wholly beyond the left wall"));
+  CHECK_THROWS_WITH(escaped.step(0.01), Contains("biaxial_walls::add_forces: body 0 at (0.5, 0.5) lies wholly beyond "
+                                                 "the left wall (at 2) at step 1 (t = 0); it escaped the box"));
 
   // Walls closing on a fixed body (which walls ignore) until they cross.
   engine::scene<double> fixed_body;

@@ -225,3 +225,30 @@ TEST_CASE("energy_ledger: misuse is reported", "[engine][energy]") {
   CHECK(ledger.observations() == 1);
   CHECK(ledger.imbalance() == 0);
 }
+
+TEST_CASE("energy_ledger: after reset() the simulation's gravity is booked once, like a fresh ledger's",
+          "[engine][energy]") {
+  // reset() used to keep the field with sim.gravity() already added, and add it again at the next observation.
+  sim_type sim(polygrain_test::two_squares(0.01, 0.0), contact::make_paper_law(1.0, 0.33, 0.25, 0.5, 0.0, 1e-9));
+  sim.set_gravity({0.0, -0.1});
+  engine::energy_ledger<double> reset_one(engine::rates_of(sim.law()));
+  reset_one.set_gravity({0.02, 0.0});  // a field the simulation does not know, kept across the reset
+  sim.step(0.01);
+  reset_one.observe(sim, 0.01);
+  sim.step(0.01);
+  reset_one.observe(sim, 0.01);
+  reset_one.reset();
+  engine::energy_ledger<double> fresh(engine::rates_of(sim.law()));
+  fresh.set_gravity({0.02, 0.0});
+  sim.step(0.01);
+  reset_one.observe(sim, 0.01);
+  fresh.observe(sim, 0.01);
+  for (int k = 0; k < 50; ++k) {
+    sim.step(0.01);
+    reset_one.observe(sim, 0.01);
+    fresh.observe(sim, 0.01);
+  }
+  CHECK(fresh.gravity_work() != 0);
+  CHECK(reset_one.gravity_work() == fresh.gravity_work());
+  CHECK(reset_one.imbalance() == fresh.imbalance());
+}
