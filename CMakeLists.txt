@@ -23,7 +23,7 @@ include(CMakePackageConfigHelpers)
 # with add_subdirectory or FetchContent gets the library target and nothing else.
 option(POLYGRAIN_BUILD_TESTS "Build polygrain's tests" ${PROJECT_IS_TOP_LEVEL})
 option(POLYGRAIN_BUILD_EXAMPLES "Build polygrain's examples (one per figure of the paper)" ${PROJECT_IS_TOP_LEVEL})
-option(POLYGRAIN_BUILD_BENCHMARKS "Build polygrain's micro-benchmarks (Google Benchmark)" OFF)
+option(POLYGRAIN_BUILD_BENCHMARKS "Build polygrain's benchmarks (tests/bench: timing loops that print ratios)" OFF)
 option(POLYGRAIN_INSTALL "Generate polygrain's install rules" ${PROJECT_IS_TOP_LEVEL})
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE) # Eigen3::Eigen

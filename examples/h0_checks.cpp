@@ -48,8 +48,9 @@ using sim_t = protocol::lab_simulation<double>;
 namespace {
 
 constexpr double not_a_number = std::numeric_limits<double>::quiet_NaN();
-// The |dσ| sweep (Pa; docs/model.md §4: 0.25 … 4 kPa) at θ = 0° (isotropic compression), 90° (axial loading),
-// 270° (lateral loading); smoke fidelity runs only θ = 90° at 0.25, 1, 4 kPa, to stay within seconds.
+// The |dσ| sweep (Pa; docs/model.md §4: 0.25 … 4 kPa) at θ = 0° (isotropic compression), 90° (pure shear
+// loading, dq > 0) and 270° (pure shear unloading, dq < 0; Table I); smoke fidelity runs only θ = 90° at 0.25, 1,
+// 4 kPa, to stay within seconds.
 std::vector<double> const magnitudes_full{250, 500, 1e3, 2e3, 4e3}, magnitudes_smoke{250, 1e3, 4e3};
 std::vector<double> const sweep_thetas_full{0, 90, 270}, sweep_thetas_smoke{90};
 constexpr double tolerances[] = {1e-9, 1e-3, 1e-2};  // Coulomb tolerances of the sliding count

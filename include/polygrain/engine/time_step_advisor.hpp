@@ -101,7 +101,7 @@ struct contact_lever {
 /// each). Prescribed degrees of freedom (inv_mass or inv_inertia 0) do not move and drop out.
 ///
 /// This is the limit of the network as it is now, not a bound for the whole run: contacts that close later
-/// (compression, rearrangement) raise the rates. Measured on 6 packings and 3 integrators, the largest dt
+/// (compression, rearrangement) raise the rates. Measured on 7 packings and 3 integrators, the largest dt
 /// stable for 40 t_s is 0.53–1.00 × this estimate (docs/integrators.md, "The time-step advisor"):
 /// dt_recommended is half of it, and the blow-up guard (engine/blow_up_guard.hpp) catches what the network
 /// does later.
