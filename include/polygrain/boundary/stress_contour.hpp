@@ -15,6 +15,7 @@
 #include "polygrain/boundary/external_contour.hpp"
 #include "polygrain/boundary/stress_contour_options.hpp"
 #include "polygrain/boundary/stress_resolution.hpp"
+#include "polygrain/contact/contact_law.hpp"
 #include "polygrain/contact/contact_table.hpp"
 #include "polygrain/core/error.hpp"
 #include "polygrain/core/vec2.hpp"
@@ -23,8 +24,9 @@
 namespace polygrain::boundary {
 
 namespace detail {
-// The normal stiffness of a contact law, when it exposes one: paper_law-like composites (part<0>().kn()) or a
-// law with kn() itself; 0 otherwise.
+// The normal stiffness of a contact law, when it exposes one: its rates() (the documented member,
+// docs/concepts/contact_law.md), else a kn() of its own or of its first part (laws written before rates()
+// existed); 0 otherwise.
 template <class L, class = void>
 struct has_kn : std::false_type {};
 template <class L>
@@ -35,7 +37,8 @@ template <class L>
 struct has_part0_kn<L, std::void_t<decltype(std::declval<L const&>().template part<0>().kn())>> : std::true_type {};
 template <class S, class L>
 S normal_stiffness_of(L const& law) {
-  if constexpr (has_kn<L>::value) return S(law.kn());
+  if constexpr (contact::has_rates_v<L>) return S(law.rates().kn);
+  else if constexpr (has_kn<L>::value) return S(law.kn());
   else if constexpr (has_part0_kn<L>::value) return S(law.template part<0>().kn());
   else return S(0);
 }
