@@ -6,6 +6,7 @@
 // frictional floor under tilted gravity sticks below μ and slides above it; checkpoints with a copy of the
 // driver continue bit for bit.
 #include <cmath>
+#include <cstdint>
 #include <cstddef>
 #include <cstring>
 #include <limits>
@@ -121,6 +122,7 @@ struct scripted_sim {
   geometry::polygon<double> const& shape_of(std::size_t) const { return shapes[0]; }
   engine::vertex_span<double> world_vertices(std::size_t) const { return {world.data(), world.size()}; }
   double time() const { return t; }
+  std::uint64_t step_count() const { return 0; }  // named by the walls' error messages
 };
 
 // The wide block [0, 2] × [0, 0.5] (mass 1 at density 1).
