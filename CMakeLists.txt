@@ -25,6 +25,9 @@ option(POLYGRAIN_BUILD_TESTS "Build polygrain's tests" ${PROJECT_IS_TOP_LEVEL})
 option(POLYGRAIN_BUILD_EXAMPLES "Build polygrain's examples (one per figure of the paper)" ${PROJECT_IS_TOP_LEVEL})
 option(POLYGRAIN_BUILD_BENCHMARKS "Build polygrain's benchmarks (tests/bench: timing loops that print ratios)" OFF)
 option(POLYGRAIN_INSTALL "Generate polygrain's install rules" ${PROJECT_IS_TOP_LEVEL})
+# Native code (-march=native) for the examples and benchmarks only, never on the exported target: a package must
+# run on any x86-64. What it buys is measured in docs/performance.md.
+option(POLYGRAIN_NATIVE "Compile polygrain's examples and benchmarks for this machine's CPU (-march=native)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE) # Eigen3::Eigen
 find_package(Boost 1.74 REQUIRED)           # Boost::headers (Geometry is header-only)

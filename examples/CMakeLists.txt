@@ -39,6 +39,10 @@ if(PROJECT_IS_TOP_LEVEL)
   enable_testing()
 endif()
 
+# -march=native for this machine's CPU (off by default: the binaries must run on any x86-64; docs/performance.md
+# measures what it buys). Inside polygrain's build the top-level option of the same name is used.
+option(POLYGRAIN_NATIVE "Compile the examples for this machine's CPU (-march=native)" OFF)
+
 # Each examples/<name>.cpp becomes the executable <name>, and a ctest smoke test runs it at smoke fidelity (the tiny
 # preset: every code path in seconds; the geometry examples treat it as quick) into this build tree.
 file(GLOB polygrain_examples CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
@@ -48,6 +52,9 @@ foreach(src IN LISTS polygrain_examples)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE polygrain::polygrain)
   polygrain_examples_set_warnings(${name})
+  if(POLYGRAIN_NATIVE AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${name} PRIVATE -march=native)
+  endif()
   add_test(NAME example.${name}
            COMMAND ${name} --fidelity smoke --out ${CMAKE_CURRENT_BINARY_DIR}/example-out/${name})
 endforeach()

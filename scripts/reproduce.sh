@@ -14,7 +14,8 @@
 #   --resume            skip examples whose summary.json and figure exist from an earlier run
 #   --examples-dir DIR  use the example executables in DIR instead of building (the ctest smoke test)
 #   --out-root DIR      write into DIR instead of out/
-# --threads defaults to the number of cores.
+# --threads defaults to the number of cores. POLYGRAIN_NATIVE=ON in the environment builds the examples with
+# -march=native (docs/performance.md).
 set -euo pipefail
 
 # shellcheck source=scripts/setup.sh
@@ -56,7 +57,8 @@ build_examples_against_stage() {
     rm -f -- "${stale[@]}"
   fi
   polygrain_log "configuring $examples_build (examples/ against the stage, with find_package)"
-  cmake -S examples -B "$examples_build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$stage" ||
+  cmake -S examples -B "$examples_build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$stage" \
+    -DPOLYGRAIN_NATIVE="${POLYGRAIN_NATIVE:-OFF}" ||
     polygrain_die "cmake configure of $examples_build failed"
   polygrain_log "building $examples_build with $polygrain_jobs jobs"
   cmake --build "$examples_build" -j"$polygrain_jobs" || polygrain_die "build of $examples_build failed"

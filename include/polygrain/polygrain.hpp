@@ -14,6 +14,7 @@
 #include "polygrain/core/random.hpp"
 #include "polygrain/core/vec2.hpp"
 
+#include "polygrain/geometry/clip_features.hpp"
 #include "polygrain/geometry/convex_clipper.hpp"
 #include "polygrain/geometry/convex_overlap.hpp"
 #include "polygrain/geometry/mass_properties.hpp"

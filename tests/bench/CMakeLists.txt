@@ -1,5 +1,6 @@
 # polygrain's micro-benchmarks, built only with -DPOLYGRAIN_BUILD_BENCHMARKS=ON. Each prints a plain table:
 #   cmake --build <build> --target polygrain_bench_convex_overlap && <build>/tests/bench/polygrain_bench_convex_overlap
+# -DPOLYGRAIN_NATIVE=ON compiles them with -march=native (docs/performance.md compares both).
 # The convex-overlap benchmark is a hand-written timing loop (std::chrono), not Google Benchmark: it times the
 # strategies on the same pairs in one process and prints their ratio, which is the number that matters.
 
@@ -18,8 +19,10 @@ target_link_libraries(polygrain_bench_integrators PRIVATE polygrain::polygrain)
 polygrain_set_warnings(polygrain_bench_integrators)
 target_compile_options(polygrain_bench_integrators PRIVATE "$<$<NOT:$<CONFIG:Release>>:-O3;-DNDEBUG>")
 
-# Whole engine: particle-steps per second of simulation<paper_law, gear5> on dense Voronoi packings (20×20,
-# 63×63, 200×200) with a per-stage breakdown (world vertices, broad, narrow, law, contact table, integrator).
+# Whole engine: the 20×20 virtual laboratory (lab_simulation at 160 kPa, with and without the narrow phase's warm
+# start), then particle-steps per second of simulation<paper_law, gear5 | velocity_verlet> on dense Voronoi packings
+# (20×20, 63×63, 200×200), each with a per-stage breakdown (world vertices, broad, narrow, law, contact table,
+# integrator, contour, relax()'s checks). ~6 min; --lab-only 1 min; --quick 1 min.
 add_executable(polygrain_bench_simulation simulation_bench.cpp)
 target_link_libraries(polygrain_bench_simulation PRIVATE polygrain::polygrain)
 polygrain_set_warnings(polygrain_bench_simulation)
@@ -32,3 +35,17 @@ target_include_directories(polygrain_bench_time_step_margins PRIVATE ${CMAKE_CUR
 target_link_libraries(polygrain_bench_time_step_margins PRIVATE polygrain::polygrain)
 polygrain_set_warnings(polygrain_bench_time_step_margins)
 target_compile_options(polygrain_bench_time_step_margins PRIVATE "$<$<NOT:$<CONFIG:Release>>:-O3;-DNDEBUG>")
+
+# The probes: one Bardet probe on a 20×20 laboratory at α4 = 25 and 100 (and its cost at the paper's α4 = 10⁴), relax()'s
+# criteria, and the thread speed-up of a sweep on 1 and 2 threads (docs/performance.md). ~3 min; --quick (10×10) 30 s.
+add_executable(polygrain_bench_probes probe_bench.cpp)
+target_link_libraries(polygrain_bench_probes PRIVATE polygrain::polygrain)
+polygrain_set_warnings(polygrain_bench_probes)
+target_compile_options(polygrain_bench_probes PRIVATE "$<$<NOT:$<CONFIG:Release>>:-O3;-DNDEBUG>")
+
+if(POLYGRAIN_NATIVE AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  foreach(_bench IN ITEMS polygrain_bench_convex_overlap polygrain_bench_integrators polygrain_bench_simulation
+                          polygrain_bench_time_step_margins polygrain_bench_probes)
+    target_compile_options(${_bench} PRIVATE -march=native)
+  endforeach()
+endif()

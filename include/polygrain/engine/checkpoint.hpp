@@ -25,8 +25,9 @@
 
 namespace polygrain::engine {
 
-/// Format version written by write_checkpoint. Version 1 (no type tags) is still read.
-inline constexpr std::uint32_t checkpoint_format_version = 2;
+/// Format version written by write_checkpoint. Versions 1 (no type names) and 2 (names that GCC could spell two ways
+/// for one type, see detail/type_tag.hpp) are still read, checked by sizes only.
+inline constexpr std::uint32_t checkpoint_format_version = 3;
 
 namespace detail {
 
@@ -62,7 +63,7 @@ inline std::string read_string(binary_reader& r) {
 
 /// What a checkpoint's writer was: the three types whose layout the file depends on, and their sizes.
 struct checkpoint_types {
-  std::string scalar, law, integrator;  // empty in a version-1 file
+  std::string scalar, law, integrator;  // empty in a version-1 file; not compared in a version-2 file
   std::uint32_t scalar_size{}, history_size{}, integrator_size{};
 
   template <class Sim>
@@ -138,7 +139,7 @@ void write_checkpoint(std::ostream& os, Sim const& sim) {
   w.value(sum);
 }
 
-/// Restores into `sim` a state written by write_checkpoint (format version 1 or 2). Throws io_error starting with
+/// Restores into `sim` a state written by write_checkpoint (format version 1, 2 or 3). Throws io_error starting with
 /// `name` for a truncated or corrupt stream, a foreign file, an unknown format version, or a state that does not
 /// fit this simulation: another scalar type, law or integrator (both sets of names are given), or another
 /// number of bodies or vertices. Everything is read and checked before `sim` changes; on error it is unchanged.
@@ -153,9 +154,9 @@ void read_checkpoint(std::istream& is, Sim& sim, std::string const& name = "chec
   if (std::memcmp(magic, detail::checkpoint_magic, sizeof magic) != 0)
     throw io_error(name + ": not a polygrain checkpoint (bad magic bytes)");
   auto const version = r.template value<std::uint32_t>();
-  if (version != 1 && version != checkpoint_format_version)
+  if (version < 1 || version > checkpoint_format_version)
     throw io_error(polygrain::detail::concat(name, ": checkpoint format version ", version,
-                                             ", this build reads versions 1 and ", checkpoint_format_version));
+                                             ", this build reads versions 1 to ", checkpoint_format_version));
   detail::checkpoint_types file;
   file.scalar_size = r.template value<std::uint32_t>();
   file.history_size = r.template value<std::uint32_t>();
@@ -169,7 +170,7 @@ void read_checkpoint(std::istream& is, Sim& sim, std::string const& name = "chec
   bool const sizes_differ = file.scalar_size != mine.scalar_size || file.history_size != mine.history_size ||
                             file.integrator_size != mine.integrator_size;
   bool const names_differ =
-      file.tagged() && (file.scalar != mine.scalar || file.law != mine.law || file.integrator != mine.integrator);
+      version >= 3 && file.tagged() && (file.scalar != mine.scalar || file.law != mine.law || file.integrator != mine.integrator);
   if (sizes_differ || names_differ)
     throw io_error(polygrain::detail::concat(name, ": written by a simulation of ", file.describe(),
                                              "; this simulation has ", mine.describe(),

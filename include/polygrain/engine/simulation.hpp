@@ -5,6 +5,7 @@
 // independent clone (the load–unload probes of the paper rely on this).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
@@ -31,6 +32,7 @@
 #include "polygrain/engine/scene.hpp"
 #include "polygrain/engine/simulation_state.hpp"
 #include "polygrain/engine/time_step_advisor.hpp"
+#include "polygrain/geometry/clip_features.hpp"
 #include "polygrain/geometry/convex_clipper.hpp"
 #include "polygrain/geometry/polygon.hpp"
 #include "polygrain/integrate/integrator.hpp"
@@ -132,6 +134,10 @@ class simulation {
     return {m_world.data() + m_offset[body], std::size_t(m_offset[body + 1] - m_offset[body])};
   }
   std::vector<contact_record<S>> const& contacts() const noexcept { return m_contacts; }
+  /// Narrow-phase clips of the steps so far, and how many of them reused the pair's cached features (the warm start of
+  /// geometry/clip_features.hpp; 0 with an overlap strategy that takes none). Diagnostics: the results are the same.
+  std::uint64_t clip_count() const noexcept { return m_clips; }
+  std::uint64_t warm_clip_count() const noexcept { return m_warm_clips; }
   /// The broad phase's candidate pairs of the last force evaluation (sorted canonical keys, bounding circles
   /// overlapping): a superset of the contacts, which also holds pairs that merely touch (the shared edges of a
   /// zero-void packing). Boundary drivers use it to find hidden edges.
@@ -207,6 +213,7 @@ class simulation {
     m_initialized = st.initialized;
     m_gravity = st.gravity;
     m_contacts.clear();
+    m_pair_cache.clear();
     m_guard.restart();
     invalidate_broad_phase();
     update_world_vertices();
@@ -223,6 +230,30 @@ class simulation {
   struct has_invalidate : std::false_type {};
   template <class T>
   struct has_invalidate<T, std::void_t<decltype(std::declval<T&>().invalidate())>> : std::true_type {};
+
+  // Does the overlap strategy take a warm start (convex_clipper's operator() with clip_features)?
+  template <class O, class = void>
+  struct has_warm_start : std::false_type {};
+  template <class O>
+  struct has_warm_start<O, std::void_t<decltype(std::declval<O const&>()(
+                               std::declval<point_type const*>(), std::size_t(), std::declval<point_type const*>(),
+                               std::size_t(), std::declval<geometry::clip_features<S>&>(), bool()))>>
+      : std::true_type {};
+  static constexpr bool warm_start = has_warm_start<Overlap>::value;
+
+  // The warm start of one candidate pair: the clipper's features and the poses they were recorded at.
+  struct pair_cache {
+    contact::pair_key key{};
+    geometry::clip_features<S> features{};
+    point_type separation = point_type::Zero();  // x_i − x_j
+    S theta_i = 0, theta_j = 0;
+
+    static pair_cache empty(contact::pair_key k) {
+      pair_cache c;
+      c.key = k;
+      return c;
+    }
+  };
 
   // Does the law report its rates (the optional law.rates(), docs/concepts/contact_law.md)? Not detected through
   // rates_of, which is generic and static_asserts on a law without them.
@@ -304,16 +335,66 @@ class simulation {
   // The narrow phase, shared by the step (find_contacts) and the advisor (contact_levers): the overlap of every
   // candidate pair of `world` whose bodies are not both of prescribed motion, with its contact length and the
   // normal n̂ ⟂ C oriented from i to j (docs/model.md §1.3), handed to visit(key, i, j, overlap, length, n̂).
+  // With `cache` (the step's own narrow phase; the advisor passes none), a strategy that takes a warm start gets
+  // the features of the pair's last clip, matched by key (both lists are sorted), and is told to reuse them while
+  // the relative motion since bounds every vertex's displacement below half their slack; the results are the same
+  // bit for bit (geometry/clip_features.hpp, docs/geometry.md "Warm start").
   template <class Visit>
   void for_each_overlap(std::vector<point_type> const& world, std::vector<contact::pair_key> const& candidates,
-                        Overlap& overlap, Visit&& visit) const {
-    for (auto const key : candidates) {
+                        Overlap& overlap, Visit&& visit, std::vector<pair_cache>* cache = nullptr) const {
+    [[maybe_unused]] std::size_t old = 0;
+    // The candidates change only when a pair of bounding circles meets or parts: usually the cache is updated in
+    // place, entry by entry; otherwise it is rebuilt by a merge on the keys.
+    [[maybe_unused]] bool in_place = false;
+    if constexpr (warm_start) {
+      if (cache) {
+        in_place = cache->size() == candidates.size() &&
+                   std::equal(candidates.begin(), candidates.end(), cache->begin(),
+                              [](contact::pair_key k, pair_cache const& c) { return k == c.key; });
+        if (!in_place) m_next_cache.clear();
+      }
+    }
+    for (std::size_t p = 0; p < candidates.size(); ++p) {
+      contact::pair_key const key = candidates[p];
       std::uint32_t const i = contact::first_of(key), j = contact::second_of(key);
       if (m_bodies.inv_mass[i] == 0 && m_bodies.inv_mass[j] == 0 && m_bodies.inv_inertia[i] == 0 &&
-          m_bodies.inv_inertia[j] == 0)
+          m_bodies.inv_inertia[j] == 0) {
+        if constexpr (warm_start)  // an empty entry keeps the cache aligned with the candidates
+          if (cache && !in_place) m_next_cache.push_back(pair_cache::empty(key));
         continue;  // two bodies of prescribed motion: nothing to compute
-      auto const ov = overlap(world.data() + m_offset[i], std::size_t(m_offset[i + 1] - m_offset[i]),
-                              world.data() + m_offset[j], std::size_t(m_offset[j + 1] - m_offset[j]));
+      }
+      point_type const* const wi = world.data() + m_offset[i];
+      point_type const* const wj = world.data() + m_offset[j];
+      std::size_t const ni = std::size_t(m_offset[i + 1] - m_offset[i]), nj = std::size_t(m_offset[j + 1] - m_offset[j]);
+      std::optional<geometry::overlap<S>> ov;
+      if constexpr (warm_start) {
+        if (cache) {
+          pair_cache* entry;
+          bool reuse = false;
+          if (in_place) {
+            entry = &(*cache)[p];
+            reuse = 2 * motion_bound(*entry, i, j) < entry->features.slack;
+          } else {
+            while (old < cache->size() && (*cache)[old].key < key) ++old;
+            m_next_cache.push_back(pair_cache::empty(key));
+            entry = &m_next_cache.back();
+            if (old < cache->size() && (*cache)[old].key == key) {
+              *entry = (*cache)[old];
+              reuse = 2 * motion_bound(*entry, i, j) < entry->features.slack;
+            }
+          }
+          ov = overlap(wi, ni, wj, nj, entry->features, reuse);
+          m_clips += 1;
+          m_warm_clips += !entry->features.fresh;
+          if (entry->features.fresh)  // recorded now: the motion counts from the present poses
+            entry->separation = m_bodies.x[i] - m_bodies.x[j], entry->theta_i = m_bodies.theta[i],
+            entry->theta_j = m_bodies.theta[j];
+        } else {
+          ov = overlap(wi, ni, wj, nj);
+        }
+      } else {
+        ov = overlap(wi, ni, wj, nj);
+      }
       if (!ov) continue;
       S const length = ov->contact_length();
       point_type n = point_type(ov->contact_line.y(), -ov->contact_line.x()) / length;
@@ -321,6 +402,24 @@ class simulation {
       if (side < 0 || (side == 0 && n.dot(point_type(m_bodies.x[j] - m_bodies.x[i])) < 0)) n = -n;
       visit(key, i, j, *ov, length, n);
     }
+    if constexpr (warm_start)
+      if (cache && !in_place) cache->swap(m_next_cache);
+  }
+
+  // An upper bound of how far any vertex of i has moved relative to j's frame, or j's relative to i's, between the
+  // poses of `then` and `now`: with d = x_i − x_j, |Δd| + max|Δθ|·max|d| + |Δθ_i − Δθ_j|·max r (a rotation by α moves
+  // a point at distance ρ by at most |α|ρ), plus the round-off of the world vertices at both poses. |v| ≤ |v_x| + |v_y|
+  // spares the square roots.
+  S motion_bound(pair_cache const& then, std::uint32_t i, std::uint32_t j) const {
+    auto l1 = [](point_type const& v) { return std::abs(v.x()) + std::abs(v.y()); };
+    point_type const separation = m_bodies.x[i] - m_bodies.x[j];
+    S const dti = m_bodies.theta[i] - then.theta_i, dtj = m_bodies.theta[j] - then.theta_j;
+    S const r = std::max(m_radius[i], m_radius[j]);
+    S const reach = std::max(l1(separation), l1(then.separation));
+    S const round_off = 8 * std::numeric_limits<S>::epsilon() *
+                        (std::max(l1(m_bodies.x[i]), l1(m_bodies.x[j])) + r + reach);
+    return l1(point_type(separation - then.separation)) + std::max(std::abs(dti), std::abs(dtj)) * reach +
+           std::abs(dti - dtj) * r + round_off;
   }
 
   void find_contacts() {
@@ -343,7 +442,9 @@ class simulation {
                        r.line_kind = ov.line_kind;
                        m_keys.push_back(key);
                        m_contacts.push_back(r);
-                     });
+                     },
+                     &m_pair_cache);
+
   }
 
   // Every contact through the law, and the forces and torques on both bodies: force on i F = −fn n̂ − ft t̂ at
@@ -465,6 +566,9 @@ class simulation {
   std::vector<contact::pair_key> m_candidates, m_keys;
   std::vector<contact_record<S>> m_contacts;
   contact::contact_table<history_type> m_table;
+  std::vector<pair_cache> m_pair_cache;          // the narrow phase's warm start, by candidate key (sorted)
+  mutable std::vector<pair_cache> m_next_cache;  // scratch: the cache being built by this step
+  mutable std::uint64_t m_clips = 0, m_warm_clips = 0;
   std::optional<point_type> m_gravity;
   S m_dt_limit = std::numeric_limits<S>::infinity();
   time_step_check m_dt_mode = time_step_check::error;

@@ -152,7 +152,7 @@ TEST_CASE("checkpoint: bad checkpoints give clear errors and leave the simulatio
   REQUIRE_THROWS_WITH(load(foreign), Contains("not a polygrain checkpoint"));
   std::string version = bytes;
   version[8] = 99;
-  REQUIRE_THROWS_WITH(load(version), Contains("format version 99, this build reads versions 1 and 2"));
+  REQUIRE_THROWS_WITH(load(version), Contains("format version 99, this build reads versions 1 to 3"));
   CHECK(engine::state_hash(target.bodies()) == before);
   REQUIRE_THROWS_WITH(engine::load_checkpoint(target, "/nonexistent/dir/ckpt.bin"), Contains("cannot open"));
 
@@ -209,6 +209,37 @@ TEST_CASE("checkpoint: format version 1 is still read, and a mismatch in it repo
   REQUIRE_THROWS_WITH(resumed.load(f1, "v1 checkpoint"),
                       Contains("an unnamed writer (format version 1) with scalar/history/integrator sizes 4/4/") &&
                           Contains("this simulation has scalar double"));
+}
+
+TEST_CASE("checkpoint: a type's name spells its defaulted template arguments, in every translation unit",
+          "[engine][checkpoint]") {
+  // With __PRETTY_FUNCTION__, GCC named velocity_verlet<double> "velocity_verlet<double>" in one TU and
+  // "velocity_verlet<double, polygrain::integrate::force_dependence::positions>" in another (the one that had named
+  // it through make_lab_simulation's default argument): a checkpoint written by one program could not be read by
+  // another built from the same sources. The demangled typeid name spells every argument.
+  auto const tag = engine::detail::type_tag<integrate::velocity_verlet<double>>();
+  CHECK(tag == engine::detail::type_tag<integrate::velocity_verlet<double, integrate::force_dependence::positions>>());
+  CHECK_THAT(tag, Contains("velocity_verlet<double, ") && Contains("force_dependence"));
+}
+
+TEST_CASE("checkpoint: format version 2 is read with its names unchecked (GCC spelled them two ways)",
+          "[engine][checkpoint]") {
+  auto const scene = busy_packing<double>(5);
+  paper_sim<double> sim(scene, unit_paper_law<double>());
+  sim.run(dt_packing, 20);
+  std::stringstream ss;
+  sim.save(ss);
+  std::string v2 = ss.str();
+  v2[8] = 2;
+  std::size_t const name = 8 + 4 + 12 + 8;  // the first character of the scalar type's name
+  v2[name] = v2[name] == 'x' ? 'y' : 'x';   // another spelling
+  v2.resize(v2.size() - 8);
+  std::uint64_t const sum = fnv1a(v2);
+  v2.append(reinterpret_cast<char const*>(&sum), 8);
+  std::istringstream in(v2);
+  paper_sim<double> resumed(scene, unit_paper_law<double>());
+  resumed.load(in, "v2 checkpoint");
+  CHECK(engine::state_hash(resumed.bodies()) == engine::state_hash(sim.bodies()));
 }
 
 TEST_CASE("checkpoint: a type name too long to read back is refused when writing", "[engine][checkpoint]") {
