@@ -125,12 +125,25 @@ int main(int argc, char** argv) {
   sutherland_hodgman_area const sh{};
   // Rounds interleave the strategies, so that a load change on the machine hits all of them alike, and the
   // ratio is taken within each round. A round: the fast ones 3 passes each (best kept), the reference one pass.
+  // The warm start (geometry/clip_features.hpp) on pairs that have not moved since their features were recorded:
+  // the engine's common case, and the lower bound of what it buys.
+  std::vector<polygrain::geometry::clip_features<double>> features(store.size());
+  for (std::size_t k = 0; k < store.size(); ++k)
+    (void)clipper(store.a(k), store.na(k), store.b(k), store.nb(k), features[k], false);
+  std::size_t warm_pair = 0;
+  auto const warm = [&](point const* a, std::size_t na, point const* b, std::size_t nb) {
+    auto const o = clipper(a, na, b, nb, features[warm_pair], true);
+    warm_pair = warm_pair + 1 == store.size() ? 0 : warm_pair + 1;
+    return o ? o->area : 0.0;
+  };
   int const rounds = 7;
-  std::vector<double> t_clip, t_sh, t_bg, ratio_bg, ratio_sh;
-  double sum_clip = 0, sum_sh = 0, sum_bg = 0;
+  std::vector<double> t_clip, t_warm, t_sh, t_bg, ratio_bg, ratio_sh, ratio_warm;
+  double sum_clip = 0, sum_warm = 0, sum_sh = 0, sum_bg = 0;
   for (int r = 0; r < rounds; ++r) {
-    double c = 1e300, h = 1e300;
+    double c = 1e300, h = 1e300, w = 1e300;
     for (int i = 0; i < 3; ++i) c = std::min(c, time_pass(store, clip, sum_clip));
+    for (int i = 0; i < 3; ++i) w = std::min(w, time_pass(store, warm, sum_warm));
+    t_warm.push_back(w), ratio_warm.push_back(c / w);
     for (int i = 0; i < 3; ++i) h = std::min(h, time_pass(store, sh, sum_sh));
     double const g = time_pass(store, bg, sum_bg);
     t_clip.push_back(c), t_sh.push_back(h), t_bg.push_back(g);
@@ -142,6 +155,7 @@ int main(int argc, char** argv) {
     std::printf("%-42s %11.1f %11.1f %16.9f\n", name, median(t), minimum(t), sum);
   };
   row("convex_clipper (full overlap<double>)", t_clip, sum_clip);
+  row("convex_clipper, warm (features reused)", t_warm, sum_warm);
   row("Sutherland-Hodgman baseline (area only)", t_sh, sum_sh);
   row("boost_geometry_overlap (full overlap<double>)", t_bg, sum_bg);
   std::printf("\nratios within a round, median (min..max) over %d rounds:\n", rounds);
@@ -149,7 +163,9 @@ int main(int argc, char** argv) {
               *std::max_element(ratio_bg.begin(), ratio_bg.end()));
   std::printf("  convex_clipper / Sutherland-Hodgman       %6.2fx (%.2f..%.2f)\n", median(ratio_sh), minimum(ratio_sh),
               *std::max_element(ratio_sh.begin(), ratio_sh.end()));
-  std::printf("targets: convex_clipper <= 100 ns/pair (median): %s; >= 25x faster than Boost.Geometry: %s\n",
-              median(t_clip) <= 100 ? "met" : "MISSED", median(ratio_bg) >= 25 ? "met" : "MISSED");
+  std::printf("  convex_clipper full / warm                %6.2fx (%.2f..%.2f)\n", median(ratio_warm),
+              minimum(ratio_warm), *std::max_element(ratio_warm.begin(), ratio_warm.end()));
+  std::printf("targets: convex_clipper <= 100 ns/pair (median): %s; >= 40x faster than Boost.Geometry: %s\n",
+              median(t_clip) <= 100 ? "met" : "MISSED", median(ratio_bg) >= 40 ? "met" : "MISSED");
   return 0;
 }
