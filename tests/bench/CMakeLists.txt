@@ -22,7 +22,8 @@ target_compile_options(polygrain_bench_integrators PRIVATE "$<$<NOT:$<CONFIG:Rel
 # Whole engine: the 20×20 virtual laboratory (lab_simulation at 160 kPa, with and without the narrow phase's warm
 # start), then particle-steps per second of simulation<paper_law, gear5 | velocity_verlet> on dense Voronoi packings
 # (20×20, 63×63, 200×200), each with a per-stage breakdown (world vertices, broad, narrow, law, contact table,
-# integrator, contour, relax()'s checks). ~6 min; --lab-only 1 min; --quick 1 min.
+# integrator; contour and relax()'s checks: lab only). ~7 min; --lab-only 1 min; --quick 1 min; --ordering: N = 40 000
+# in three body orders (the sample's, Morton, random).
 add_executable(polygrain_bench_simulation simulation_bench.cpp)
 target_link_libraries(polygrain_bench_simulation PRIVATE polygrain::polygrain)
 polygrain_set_warnings(polygrain_bench_simulation)

@@ -3,13 +3,15 @@
 // Voronoi packings (20×20, 63×63, 200×200) under slight compression, and of the virtual laboratory
 // (protocol::lab_simulation: 20×20, paper's law, stress contour, velocity Verlet) on a state loaded to 160 kPa,
 // each with a per-stage breakdown timed through the public API in the same process, and the cost ratio between
-// sizes. Plain std::chrono loop; prints tables.  [--quick] [--lab-only]
+// sizes; --ordering times N = 40 000 in the sample's, Morton and random body order. Plain std::chrono loop; prints
+// tables.  [--quick] [--lab-only] [--ordering]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -107,7 +109,7 @@ struct result {
 // Each stage of a step timed alone, `stage_repeats` times, on copies of the state `sim` reached: ns per
 // particle-step into res. The code of each stage mirrors simulation::step() through the public API.
 template <class Sim>
-void time_stages(Sim const& sim, double dt, int stage_repeats, result& res) {
+void time_stages(Sim const& sim, double dt, int stage_repeats, result& res, double window_steps) {
   double const per = 1.0 / double(res.bodies);
   int const reps = std::max(3, int(2e6 / double(res.bodies)));  // ~2·10⁶ particle-stages per timing
   auto const& b = sim.bodies();
@@ -220,8 +222,7 @@ void time_stages(Sim const& sim, double dt, int stage_repeats, result& res) {
     int const contour_reps = std::max(10, reps / 10 * 10);
     res.contour_ns = per * best_ns(stage_repeats, contour_reps, [&] { copy.boundary().add_forces(copy); });
     res.contour_recomputations = (copy.boundary().recomputations() - before) / std::size_t(stage_repeats);
-    // relax()'s checks, once per window of 20 t_s (1000 steps at the default dt = 0.02 t_s).
-    double const window_steps = 20.0 / dt;
+    // relax()'s checks, once per relaxation window (window_steps steps: 1000 at the defaults, 20 t_s / 0.02 t_s).
     auto gauge = polygrain::analysis::strain_gauge<double>::of(sim);
     double acc = 0;
     res.checks_ns = per / window_steps * best_ns(stage_repeats, std::max(3, reps / 10), [&] {
@@ -240,7 +241,7 @@ void time_stages(Sim const& sim, double dt, int stage_repeats, result& res) {
 // by repeat), then the stages on the state reached. Every repeat restarts from the same state: a free packing
 // relaxes, and a longer run would measure a looser packing with fewer contacts.
 template <class Sim>
-void time_run(Sim const& start, double dt, std::size_t steps, int repeats, result& res) {
+void time_run(Sim const& start, double dt, std::size_t steps, int repeats, result& res, double window_steps = 1000) {
   Sim sim = start;
   res.bodies = sim.size();
   engine::blow_up_guard_options<double> off;
@@ -265,7 +266,7 @@ void time_run(Sim const& start, double dt, std::size_t steps, int repeats, resul
   res.contacts = sim.contacts().size();
   res.warm_fraction = double(sim.warm_clip_count() - start.warm_clip_count()) /
                       double(std::max<std::uint64_t>(1, sim.clip_count() - start.clip_count()));
-  time_stages(sim, dt, std::min(repeats, 5), res);
+  time_stages(sim, dt, std::min(repeats, 5), res, window_steps);
 }
 
 // A free packing n×n, 200 steps (0.4 t_s: it stays compressed) at dt = 0.002 t_s (below the measured limits of
@@ -298,7 +299,8 @@ result measure_lab(int n, std::size_t steps, int repeats, std::vector<result>& c
   auto const prep = polygrain::protocol::prepare_state(start, 160e3, 0.0, prm);
   std::fprintf(stderr, "lab %dx%d prepared: %llu steps in %.1f s\n", n, n,
                static_cast<unsigned long long>(prep.steps), seconds_since(t0));
-  time_run(start, prm.time_step(), steps, repeats, res);
+  double const window_steps = prm.relaxation.window / prm.dt;
+  time_run(start, prm.time_step(), steps, repeats, res, window_steps);
   polygrain::boundary::stress_contour_options<double> o;
   o.gamma_b = prm.gamma_b / prm.t_s();
   o.damping = prm.damping;
@@ -309,9 +311,76 @@ result measure_lab(int n, std::size_t steps, int repeats, std::vector<result>& c
   baseline.run(prm.time_step(), 20);  // its first contour and broad phase
   result c;
   c.n = n;
-  time_run(baseline, prm.time_step(), steps, repeats, c);
+  time_run(baseline, prm.time_step(), steps, repeats, c, window_steps);
   cold.push_back(c);
   return res;
+}
+
+// The same scene with its bodies (and their shapes, so that both stream in the same order) renumbered: new body k is
+// old body order[k].
+engine::scene<double> reordered(engine::scene<double> const& sc, std::vector<std::uint32_t> const& order) {
+  engine::scene<double> out = sc;
+  auto& b = out.bodies;
+  auto const& a = sc.bodies;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    std::uint32_t const o = order[k];
+    b.x[k] = a.x[o], b.theta[k] = a.theta[o], b.v[k] = a.v[o], b.omega[k] = a.omega[o], b.f[k] = a.f[o];
+    b.tau[k] = a.tau[o], b.mass[k] = a.mass[o], b.inertia[k] = a.inertia[o], b.inv_mass[k] = a.inv_mass[o];
+    b.inv_inertia[k] = a.inv_inertia[o];
+    out.shapes[k] = sc.shapes[a.shape[o]];
+    b.shape[k] = std::uint32_t(k);
+  }
+  return out;
+}
+
+// Z-order (Morton) of the bodies' positions, 16 bits per axis.
+std::vector<std::uint32_t> morton_order(engine::scene<double> const& sc) {
+  auto const& x = sc.bodies.x;
+  v2 lo = x[0], hi = x[0];
+  for (auto const& p : x) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  auto spread = [](std::uint32_t v) {  // the 16 bits of v to the even bits of a 32-bit word
+    v = (v | (v << 8)) & 0x00ff00ffu;
+    v = (v | (v << 4)) & 0x0f0f0f0fu;
+    v = (v | (v << 2)) & 0x33333333u;
+    return (v | (v << 1)) & 0x55555555u;
+  };
+  std::vector<std::uint32_t> code(x.size()), order(x.size());
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    v2 const u = (x[k] - lo).cwiseQuotient(hi - lo) * 65535.0;
+    code[k] = spread(std::uint32_t(u.x())) | (spread(std::uint32_t(u.y())) << 1);
+    order[k] = std::uint32_t(k);
+  }
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t l, std::uint32_t r) { return code[l] < code[r]; });
+  return order;
+}
+
+// --ordering: what the numbering of the bodies costs at N = n²: the sample's own row-by-row order, Morton order and a
+// random order, timed interleaved in one process (gear5, the packing of measure()).
+void measure_ordering(int n, std::size_t steps, int repeats) {
+  auto const base = compressed_packing(n, 1);
+  std::vector<std::uint32_t> identity(base.bodies.size()), shuffled;
+  for (std::size_t k = 0; k < identity.size(); ++k) identity[k] = std::uint32_t(k);
+  shuffled = identity;
+  std::mt19937_64 rng(7);
+  std::shuffle(shuffled.begin(), shuffled.end(), rng);
+  char const* names[] = {"row by row (the sample's)", "Morton (Z-order)", "random"};
+  std::vector<sim_t> starts;
+  for (auto const& order : {identity, morton_order(base), shuffled}) {
+    starts.emplace_back(reordered(base, order), unit_paper_law());
+    starts.back().run(0.002, 5);
+  }
+  std::vector<double> best(starts.size(), 1e300);
+  for (int r = 0; r < repeats; ++r)
+    for (std::size_t k = 0; k < starts.size(); ++k) {
+      sim_t sim = starts[k];
+      auto const t0 = std::chrono::steady_clock::now();
+      sim.run(0.002, steps);
+      best[k] = std::min(best[k], seconds_since(t0) * 1e9 / (double(steps) * double(sim.size())));
+    }
+  std::printf("\nbody numbering at N = %zu (gear5, %zu steps, best of %d, interleaved):\n", base.bodies.size(), steps,
+              repeats);
+  for (std::size_t k = 0; k < starts.size(); ++k)
+    std::printf("  %-28s %8.1f ns per particle-step (%.3f x the sample's order)\n", names[k], best[k], best[k] / best[0]);
 }
 
 std::string label(result const& r) { return std::to_string(r.n) + "x" + std::to_string(r.n); }
@@ -359,14 +428,19 @@ void print_throughput(char const* title, std::vector<result> const& results) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool quick = false, lab_only = false;
+  bool quick = false, lab_only = false, ordering = false;
   for (int k = 1; k < argc; ++k) {
     if (std::strcmp(argv[k], "--quick") == 0) quick = true;
     else if (std::strcmp(argv[k], "--lab-only") == 0) lab_only = true;
+    else if (std::strcmp(argv[k], "--ordering") == 0) ordering = true;
     else {
-      std::fprintf(stderr, "usage: %s [--quick] [--lab-only]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--quick] [--lab-only] [--ordering]\n", argv[0]);
       return 2;
     }
+  }
+  if (ordering) {
+    measure_ordering(quick ? 63 : 200, quick ? 50 : 100, quick ? 2 : 3);
+    return 0;
   }
   std::size_t const steps = quick ? 50 : 200;
   std::vector<result> lab_cold;
