@@ -25,6 +25,7 @@ target_compile_options(polygrain_bench_integrators PRIVATE "$<$<NOT:$<CONFIG:Rel
 # integrator; contour and relax()'s checks: lab only). ~7 min; --lab-only 1 min; --quick 1 min; --ordering: N = 40 000
 # in three body orders (the sample's, Morton, random).
 add_executable(polygrain_bench_simulation simulation_bench.cpp)
+target_include_directories(polygrain_bench_simulation PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..) # tests/support
 target_link_libraries(polygrain_bench_simulation PRIVATE polygrain::polygrain)
 polygrain_set_warnings(polygrain_bench_simulation)
 target_compile_options(polygrain_bench_simulation PRIVATE "$<$<NOT:$<CONFIG:Release>>:-O3;-DNDEBUG>")

@@ -29,6 +29,7 @@
 #include "polygrain/protocol/prepare_state.hpp"
 #include "polygrain/protocol/relax.hpp"
 #include "polygrain/analysis/strain_gauge.hpp"
+#include "support/cold_clipper.hpp"
 
 namespace {
 
@@ -45,16 +46,8 @@ using sim_t = polygrain::simulation<law_t, integrator_t>;
 using verlet_sim_t = polygrain::simulation<law_t, integrate::velocity_verlet<double>>;
 using lab_t = polygrain::protocol::lab_simulation<double>;
 
-// convex_clipper without its warm-start overload (geometry/clip_features.hpp): the engine clips every pair in full.
-// The baseline of the warm start, timed in the same process.
-struct cold_clipper {
-  geometry::convex_clipper clipper;
-  template <class S>
-  std::optional<geometry::overlap<S>> operator()(vec2<S> const* a, std::size_t na, vec2<S> const* b,
-                                                 std::size_t nb) const {
-    return clipper(a, na, b, nb);
-  }
-};
+// The baseline of the warm start, timed in the same process: a laboratory that clips every pair in full.
+using polygrain_test::cold_clipper;
 using lab_cold_t = polygrain::simulation<law_t, integrate::velocity_verlet<double>, polygrain::boundary::stress_contour<double>,
                                          polygrain::broadphase::cell_list<double>, double, cold_clipper>;
 

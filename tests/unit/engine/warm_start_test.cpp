@@ -9,6 +9,7 @@
 
 #include "catch.hpp"
 #include "support/busy_packing.hpp"
+#include "support/cold_clipper.hpp"
 #include "polygrain/boundary/stress_contour.hpp"
 #include "polygrain/contact/paper_law.hpp"
 #include "polygrain/engine/simulation.hpp"
@@ -22,15 +23,7 @@ using polygrain_test::unit_paper_law;
 
 namespace {
 
-// convex_clipper without its warm-start overload: the engine then clips every pair in full.
-struct cold_clipper {
-  geometry::convex_clipper clipper;
-  template <class S>
-  std::optional<geometry::overlap<S>> operator()(vec2<S> const* a, std::size_t na, vec2<S> const* b,
-                                                 std::size_t nb) const {
-    return clipper(a, na, b, nb);
-  }
-};
+using polygrain_test::cold_clipper;
 
 template <class Overlap, class Boundary = boundary::none>
 using verlet_sim = engine::simulation<contact::paper_law<double>, integrate::velocity_verlet<double>, Boundary,
