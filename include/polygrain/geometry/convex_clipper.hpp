@@ -226,36 +226,33 @@ clip_status convex_clip(vec2<S> const* a_world, std::size_t na, vec2<S> const* b
   std::size_t n_active = 0;
   scratch_array<unsigned char, N, Fixed> relevant_buf(na);
   unsigned char* const relevant = relevant_buf.data();
-  S margin_factor = 0;
-  {
-    if (ahi.x() < blo.x() || bhi.x() < alo.x() || ahi.y() < blo.y() || bhi.y() < alo.y()) return clip_status::disjoint;
+  if (ahi.x() < blo.x() || bhi.x() < alo.x() || ahi.y() < blo.y() || bhi.y() < alo.y()) return clip_status::disjoint;
 
-    // 0. Box filters. |rounding error of d| ≤ ~8 ε (|e.x| + |e.y|) span; the margin is 4 times that.
-    S const span = std::max({std::abs(alo.x()), std::abs(alo.y()), std::abs(ahi.x()), std::abs(ahi.y()),
-                             std::abs(blo.x()), std::abs(blo.y()), std::abs(bhi.x()), std::abs(bhi.y())});
-    margin_factor = 32 * std::numeric_limits<S>::epsilon() * span;
-    Eigen::Array<S, 2, 1> const alo_yx(alo.y(), alo.x()), ahi_yx(ahi.y(), ahi.x());
-    Eigen::Array<S, 2, 1> const blo_yx(blo.y(), blo.x()), bhi_yx(bhi.y(), bhi.x());
-    for (std::size_t e = 0; e < nb; ++e) {
-      S dmin, dmax;
-      box_extent(b[e], eb[e], alo_yx, ahi_yx, dmin, dmax);
-      S const margin = margin_factor * (std::abs(eb[e].x()) + std::abs(eb[e].y()));
-      if (dmax < -margin) {  // a's box wholly outside this edge of b
-        if (record) features->state = clip_features<S>::kind::separated, features->slack = clearance(-dmax - margin, eb[e]);
-        return clip_status::disjoint;
-      }
-      if (!(dmin > margin)) active[n_active++] = std::uint32_t(e);
+  // 0. Box filters. |rounding error of d| ≤ ~8 ε (|e.x| + |e.y|) span; the margin is 4 times that.
+  S const span = std::max({std::abs(alo.x()), std::abs(alo.y()), std::abs(ahi.x()), std::abs(ahi.y()),
+                           std::abs(blo.x()), std::abs(blo.y()), std::abs(bhi.x()), std::abs(bhi.y())});
+  S const margin_factor = 32 * std::numeric_limits<S>::epsilon() * span;
+  Eigen::Array<S, 2, 1> const alo_yx(alo.y(), alo.x()), ahi_yx(ahi.y(), ahi.x());
+  Eigen::Array<S, 2, 1> const blo_yx(blo.y(), blo.x()), bhi_yx(bhi.y(), bhi.x());
+  for (std::size_t e = 0; e < nb; ++e) {
+    S dmin, dmax;
+    box_extent(b[e], eb[e], alo_yx, ahi_yx, dmin, dmax);
+    S const margin = margin_factor * (std::abs(eb[e].x()) + std::abs(eb[e].y()));
+    if (dmax < -margin) {  // a's box wholly outside this edge of b
+      if (record) features->state = clip_features<S>::kind::separated, features->slack = clearance(-dmax - margin, eb[e]);
+      return clip_status::disjoint;
     }
-    for (std::size_t k = 0; k < na; ++k) {
-      S dmin, dmax;
-      box_extent(a[k], ea[k], blo_yx, bhi_yx, dmin, dmax);
-      S const margin = margin_factor * (std::abs(ea[k].x()) + std::abs(ea[k].y()));
-      if (dmax < -margin) {  // b's box wholly outside this edge of a
-        if (record) features->state = clip_features<S>::kind::separated, features->slack = clearance(-dmax - margin, ea[k]);
-        return clip_status::disjoint;
-      }
-      relevant[k] = !(dmin > margin);
+    if (!(dmin > margin)) active[n_active++] = std::uint32_t(e);
+  }
+  for (std::size_t k = 0; k < na; ++k) {
+    S dmin, dmax;
+    box_extent(a[k], ea[k], blo_yx, bhi_yx, dmin, dmax);
+    S const margin = margin_factor * (std::abs(ea[k].x()) + std::abs(ea[k].y()));
+    if (dmax < -margin) {  // b's box wholly outside this edge of a
+      if (record) features->state = clip_features<S>::kind::separated, features->slack = clearance(-dmax - margin, ea[k]);
+      return clip_status::disjoint;
     }
+    relevant[k] = !(dmin > margin);
   }
 
   // 1. Signed distances of the endpoints of relevant edges to the active edges of b, and per vertex the bit
