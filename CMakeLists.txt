@@ -41,6 +41,23 @@ target_include_directories(polygrain INTERFACE
 target_compile_features(polygrain INTERFACE cxx_std_17) # never warning flags on the exported target
 target_link_libraries(polygrain INTERFACE Eigen3::Eigen Boost::headers Threads::Threads)
 
+# The optional component polygrain::mpi: the MPI executor of campaigns (include/polygrain/mpi/), for users who link
+# find_package(polygrain COMPONENTS mpi). The core library never needs MPI; without it everything else builds.
+option(POLYGRAIN_WITH_MPI "Provide the component polygrain::mpi when MPI is found" ON)
+if(POLYGRAIN_WITH_MPI)
+  find_package(MPI COMPONENTS CXX QUIET)
+endif()
+if(MPI_CXX_FOUND)
+  add_library(polygrain_mpi INTERFACE)
+  add_library(polygrain::mpi ALIAS polygrain_mpi)
+  set_target_properties(polygrain_mpi PROPERTIES EXPORT_NAME mpi)
+  target_link_libraries(polygrain_mpi INTERFACE polygrain MPI::MPI_CXX)
+  message(STATUS "polygrain: MPI found (MPI ${MPI_CXX_VERSION}): the component polygrain::mpi and its tests are built")
+else()
+  message(STATUS "polygrain: MPI not found: the component polygrain::mpi is not built and the MPI tests are skipped "
+                 "(Debian: apt-get install libopenmpi-dev openmpi-bin)")
+endif()
+
 if(POLYGRAIN_BUILD_TESTS OR POLYGRAIN_BUILD_EXAMPLES OR POLYGRAIN_BUILD_BENCHMARKS)
   include(${PROJECT_SOURCE_DIR}/cmake/polygrainWarnings.cmake)
 endif()
@@ -63,6 +80,10 @@ if(POLYGRAIN_INSTALL)
   install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   install(TARGETS polygrain EXPORT polygrainTargets)
   install(EXPORT polygrainTargets NAMESPACE polygrain:: DESTINATION ${POLYGRAIN_CMAKE_DIR})
+  if(TARGET polygrain_mpi)
+    install(TARGETS polygrain_mpi EXPORT polygrainMpiTargets)
+    install(EXPORT polygrainMpiTargets NAMESPACE polygrain:: DESTINATION ${POLYGRAIN_CMAKE_DIR})
+  endif()
   configure_package_config_file(cmake/polygrainConfig.cmake.in ${PROJECT_BINARY_DIR}/polygrainConfig.cmake
                                 INSTALL_DESTINATION ${POLYGRAIN_CMAKE_DIR})
   write_basic_package_version_file(${PROJECT_BINARY_DIR}/polygrainConfigVersion.cmake

@@ -10,7 +10,7 @@ project(polygrain_examples LANGUAGES CXX)
 
 # Inside polygrain's build the target already exists (and an installed copy must not shadow the tree being built).
 if(NOT TARGET polygrain::polygrain)
-  find_package(polygrain 0.1 CONFIG REQUIRED)
+  find_package(polygrain 0.1 CONFIG REQUIRED OPTIONAL_COMPONENTS mpi)
 endif()
 
 # The figure examples run minutes to hours: an unoptimised build by accident would be far slower still.
@@ -58,6 +58,12 @@ foreach(src IN LISTS polygrain_examples)
   add_test(NAME example.${name}
            COMMAND ${name} --fidelity smoke --out ${CMAKE_CURRENT_BINARY_DIR}/example-out/${name})
 endforeach()
+
+# campaign_runner runs the state grid under mpiexec too when polygrain::mpi is there (docs/cluster.md).
+if(TARGET polygrain::mpi)
+  target_link_libraries(campaign_runner PRIVATE polygrain::mpi)
+  target_compile_definitions(campaign_runner PRIVATE POLYGRAIN_CAMPAIGN_RUNNER_MPI=1)
+endif()
 
 # The reproduction runner on the tiny preset: every figure example at smoke fidelity through scripts/reproduce.sh
 # (gnuplot included) and scripts/report.sh, which fails if an example fails, draws no figure or writes no

@@ -24,7 +24,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 names=()
 for d in "$root"/*/; do
   n="$(basename "$d")"
-  [[ "$n" == state-grid-* ]] && continue
+  [[ "$n" == state-grid-* || "$n" == campaign-* ]] && continue
   [[ -f "$d/summary.json" || "$failed" == *" $n "* ]] && names+=("$n")
 done
 

@@ -7,8 +7,8 @@
 # examples the paper quotes numbers from (biaxial_calibration, rate_check) into out/<name>/, renders
 # examples/figures/<name>.gp with gnuplot, and writes out/report.md and out/summary.json (scripts/report.sh).
 #
-# The figure examples of Figs. 4–14 share one run of the stress-state grid, cached in out/state-grid-*/: the first
-# example computes it, the others load it, and a run interrupted midway resumes from the states already done.
+# The figure examples of Figs. 4–14 share one run of the stress-state grid, a campaign stored in out/campaign-*/: the
+# first example computes it, the others load it, and a run interrupted midway resumes losing only the tasks in flight.
 #
 # Options (everything else goes to every example, e.g. --fidelity paper (hours), --seed 7):
 #   --resume            skip examples whose summary.json and figure exist from an earlier run
@@ -97,7 +97,7 @@ for name in "${names[@]}"; do
   fi
   polygrain_log "[$k/${#names[@]}] running $name ${args[*]} (into $outdir; $((SECONDS - start)) s so far)"
   t0=$SECONDS
-  # What the report shows must come from this run, not from an earlier one (the state-grid cache stays).
+  # What the report shows must come from this run, not from an earlier one (the campaign store stays).
   rm -f "$outdir/$name.png" "$outdir/summary.json" "$outdir/comparisons.tsv"
   # The defaults come first, so that the caller's --fidelity wins (the last occurrence of an option counts).
   rc=0

@@ -2,7 +2,8 @@
 // polygrain: two-dimensional discrete-element simulation of convex polygons and the micro-mechanical
 // analysis of their anisotropy (Alonso-Marroquín, Luding, Herrmann). Umbrella header: includes every public
 // header except the Boost.Geometry reference (polygrain/geometry/boost_geometry*.hpp), which is heavy and
-// used only as an oracle and for generation. It includes the testing kit (polygrain/testing/) too: it needs no
+// used only as an oracle and for generation, and the MPI executor (polygrain/mpi/, the optional component
+// polygrain::mpi: it needs <mpi.h>). It includes the testing kit (polygrain/testing/) too: it needs no
 // test framework and adds about 0.1 s to a 1.7 s parse. Works from a source checkout with `-I include`; the ctest
 // package.umbrella_complete fails when a public header is missing here.
 #pragma once
@@ -100,6 +101,21 @@
 #include "polygrain/protocol/relax.hpp"
 #include "polygrain/protocol/relaxation_criteria.hpp"
 #include "polygrain/protocol/stress_path.hpp"
+
+#include "polygrain/campaign/campaign.hpp"
+#include "polygrain/campaign/campaign_options.hpp"
+#include "polygrain/campaign/campaign_record.hpp"
+#include "polygrain/campaign/campaign_results.hpp"
+#include "polygrain/campaign/campaign_state.hpp"
+#include "polygrain/campaign/campaign_status.hpp"
+#include "polygrain/campaign/campaign_store.hpp"
+#include "polygrain/campaign/campaign_summary.hpp"
+#include "polygrain/campaign/campaign_task.hpp"
+#include "polygrain/campaign/prepared_state.hpp"
+#include "polygrain/campaign/probe_outcome.hpp"
+#include "polygrain/campaign/result_io.hpp"
+#include "polygrain/campaign/run_campaign.hpp"
+#include "polygrain/campaign/task_slice.hpp"
 
 #include "polygrain/io/csv_writer.hpp"
 #include "polygrain/io/json_writer.hpp"

@@ -2,8 +2,9 @@
 # cmake -DINCLUDE_DIR=<include dir> -P check_umbrella.cmake
 # Fails when a public header under <include dir>/polygrain is not included by the umbrella header
 # polygrain/polygrain.hpp, or when the umbrella includes a header that does not exist. Public means: every .hpp
-# except those in a detail/ folder, the umbrella itself and the Boost.Geometry reference (geometry/boost_geometry*.hpp,
-# heavy and used only as the test oracle and for generation; see the umbrella's comment).
+# except those in a detail/ folder, the umbrella itself, the Boost.Geometry reference (geometry/boost_geometry*.hpp,
+# heavy and used only as the test oracle and for generation; see the umbrella's comment) and the MPI executor (mpi/,
+# the optional component that needs <mpi.h>).
 cmake_minimum_required(VERSION 3.21)
 if(NOT INCLUDE_DIR)
   message(FATAL_ERROR "check_umbrella.cmake: -DINCLUDE_DIR=... is required")
@@ -18,7 +19,7 @@ file(GLOB_RECURSE _headers RELATIVE "${INCLUDE_DIR}" "${INCLUDE_DIR}/polygrain/*
 list(SORT _headers)
 set(_public)
 foreach(_h IN LISTS _headers)
-  if(_h MATCHES "/detail/" OR _h STREQUAL "polygrain/polygrain.hpp" OR _h MATCHES "^polygrain/geometry/boost_geometry")
+  if(_h MATCHES "/detail/" OR _h STREQUAL "polygrain/polygrain.hpp" OR _h MATCHES "^polygrain/geometry/boost_geometry" OR _h MATCHES "^polygrain/mpi/")
     continue()
   endif()
   list(APPEND _public "${_h}")

@@ -9,25 +9,12 @@
 #include <type_traits>
 
 #include "polygrain/core/body_store.hpp"
+#include "polygrain/detail/fnv1a.hpp"
 
 namespace polygrain::engine {
 
 namespace detail {
-struct fnv1a {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  template <class T>
-  void add(T const& v) noexcept {
-    unsigned char bytes[sizeof(T)];
-    std::memcpy(bytes, &v, sizeof(T));
-    // x87 long double: 10 significant bytes, the rest is padding with unspecified contents.
-    constexpr std::size_t n =
-        std::is_same_v<T, long double> && std::numeric_limits<long double>::digits == 64 ? 10 : sizeof(T);
-    for (std::size_t k = 0; k < n; ++k) {
-      h ^= bytes[k];
-      h *= 0x100000001b3ull;
-    }
-  }
-};
+using polygrain::detail::fnv1a;
 }  // namespace detail
 
 template <class S>

@@ -31,6 +31,11 @@ class progress_meter {
     m_done = done;
     report(false);
   }
+  /// Raises the total by `amount` (work found on the way, e.g. the probes of a state just prepared; any thread).
+  void add_total(double amount) {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_total += amount;
+  }
   /// The final line, whatever the interval.
   void finish() {
     std::lock_guard<std::mutex> lock(m_mutex);

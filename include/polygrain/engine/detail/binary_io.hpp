@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "polygrain/core/error.hpp"
+#include "polygrain/detail/fnv1a.hpp"
 
 namespace polygrain::engine::detail {
 
@@ -39,19 +40,15 @@ class binary_writer {
     }
   }
   void bytes(void const* p, std::size_t n) {
-    auto const* c = static_cast<unsigned char const*>(p);
-    for (std::size_t k = 0; k < n; ++k) {
-      m_sum ^= c[k];
-      m_sum *= 0x100000001b3ull;
-    }
+    m_sum.bytes(p, n);
     m_os.write(reinterpret_cast<char const*>(p), std::streamsize(n));
     if (!m_os) throw io_error("checkpoint: write failed");
   }
-  std::uint64_t checksum() const noexcept { return m_sum; }
+  std::uint64_t checksum() const noexcept { return m_sum.h; }
 
  private:
   std::ostream& m_os;
-  std::uint64_t m_sum = 0xcbf29ce484222325ull;
+  polygrain::detail::fnv1a m_sum;
 };
 
 class binary_reader {
@@ -80,20 +77,16 @@ class binary_reader {
     if (m_is.gcount() != std::streamsize(n))
       throw io_error(m_what + ": truncated (ended after " + std::to_string(m_read + std::size_t(m_is.gcount())) +
                      " bytes)");
-    auto const* c = static_cast<unsigned char const*>(p);
-    for (std::size_t k = 0; k < n; ++k) {
-      m_sum ^= c[k];
-      m_sum *= 0x100000001b3ull;
-    }
+    m_sum.bytes(p, n);
     m_read += n;
   }
-  std::uint64_t checksum() const noexcept { return m_sum; }
+  std::uint64_t checksum() const noexcept { return m_sum.h; }
   std::string const& what() const noexcept { return m_what; }
 
  private:
   std::istream& m_is;
   std::string m_what;
-  std::uint64_t m_sum = 0xcbf29ce484222325ull;
+  polygrain::detail::fnv1a m_sum;
   std::size_t m_read = 0;
 };
 

@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: MIT
+// Private: what every executor needs to know before it runs anything: which states a slice needs, which of them the
+// store already holds (validated), and which probes are still missing, in longest-first order.
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "polygrain/campaign/campaign_record.hpp"
+#include "polygrain/campaign/campaign_store.hpp"
+#include "polygrain/campaign/campaign_task.hpp"
+#include "polygrain/campaign/result_io.hpp"
+#include "polygrain/campaign/task_slice.hpp"
+
+namespace polygrain::campaign::detail {
+
+/// The stored preparation of a state: its record and, when loaded, its checkpoint.
+template <class S>
+struct stored_state {
+  std::optional<campaign_record> record;
+  protocol::preparation_report<S> report;
+  bool relaxed() const { return record && report.relaxation.converged; }
+};
+
+/// The state's preparation from the store, validated (a bad record is rejected there and the state is missing).
+template <class Campaign>
+stored_state<typename Campaign::scalar_type> find_state(Campaign const& c, campaign_store& store, std::size_t s) {
+  stored_state<typename Campaign::scalar_type> out;
+  auto const& t = c.preparation_of(s);
+  out.record = store.find(c.record_path(t), c.fingerprint(t), c.task_id(t));
+  if (out.record) out.report = read_preparation_report<typename Campaign::scalar_type>(*out.record);
+  return out;
+}
+
+/// The checkpoint of a stored state; when it does not match its record, the state's folder is rejected, `st` is
+/// reset to missing and the result is empty.
+template <class Campaign, class S>
+std::string checkpoint_or_reject(Campaign const& c, campaign_store& store, std::size_t s, stored_state<S>& st) {
+  try {
+    return store.checkpoint(c.states()[s].label, *st.record);
+  } catch (io_error const& e) {
+    store.reject_state(c.states()[s].label, e.what());
+    st = {};
+    return {};
+  }
+}
+
+/// States the slice needs: those whose preparation is in it, and those with a probe in it.
+template <class Campaign>
+std::vector<bool> needed_states(Campaign const& c, task_slice const& slice) {
+  std::vector<bool> need(c.states().size(), false);
+  for (auto const& t : c.tasks())
+    if (slice.contains(t.index)) need[t.state] = true;
+  return need;
+}
+
+/// The slice's probes of state s that the store does not hold (validated), by task index.
+template <class Campaign>
+std::vector<std::size_t> missing_probes(Campaign const& c, campaign_store& store, std::size_t s, task_slice const& slice,
+                                        std::size_t* done = nullptr) {
+  std::vector<std::size_t> out;
+  for (auto const& t : c.tasks()) {
+    if (!t.is_probe() || t.state != s || !slice.contains(t.index)) continue;
+    if (store.find(c.record_path(t), c.fingerprint(t), c.task_id(t))) {
+      if (done) ++*done;
+    } else {
+      out.push_back(t.index);
+    }
+  }
+  return out;
+}
+
+/// The record of a probe's outcome, as the store keeps it.
+template <class Campaign>
+campaign_record probe_record(Campaign const& c, campaign_task const& t,
+                             probe_outcome<typename Campaign::scalar_type> const& o) {
+  campaign_record r(c.fingerprint(t), c.task_id(t));
+  write_probe_result(r, o.result, o.failure);
+  return r;
+}
+
+/// `tasks` sorted by decreasing cost (stable: equal costs keep the task order), the longest first.
+template <class Cost>
+void longest_first(std::vector<std::size_t>& tasks, Cost&& cost) {
+  std::stable_sort(tasks.begin(), tasks.end(), [&](std::size_t a, std::size_t b) { return cost(a) > cost(b); });
+}
+
+}  // namespace polygrain::campaign::detail
