@@ -65,6 +65,26 @@ if(TARGET polygrain::mpi)
   target_compile_definitions(campaign_runner PRIVATE POLYGRAIN_CAMPAIGN_RUNNER_MPI=1)
 endif()
 
+# The campaign executors as processes (threads, slices, SIGTERM and resume, rejected files; MPI ranks), against the
+# 1-thread store byte for byte: tests/campaign/check_executors.sh, beside this folder in polygrain's repository.
+get_filename_component(_polygrain_repository_root ${CMAKE_CURRENT_SOURCE_DIR} DIRECTORY)
+set(_polygrain_check_executors ${_polygrain_repository_root}/tests/campaign/check_executors.sh)
+find_program(POLYGRAIN_EXAMPLES_BASH bash)
+if(EXISTS ${_polygrain_check_executors} AND POLYGRAIN_EXAMPLES_BASH)
+  add_test(NAME campaign.executors
+           COMMAND ${POLYGRAIN_EXAMPLES_BASH} ${_polygrain_check_executors} threads $<TARGET_FILE:campaign_runner>
+                   ${CMAKE_CURRENT_BINARY_DIR}/campaign-executors)
+  set_tests_properties(campaign.executors PROPERTIES TIMEOUT 600)
+  if(TARGET polygrain::mpi AND MPIEXEC_EXECUTABLE)
+    add_test(NAME campaign.mpi
+             COMMAND ${POLYGRAIN_EXAMPLES_BASH} ${_polygrain_check_executors} mpi $<TARGET_FILE:campaign_runner>
+                     ${CMAKE_CURRENT_BINARY_DIR}/campaign-mpi ${MPIEXEC_EXECUTABLE})
+    set_tests_properties(campaign.mpi PROPERTIES TIMEOUT 600)
+  else()
+    message(STATUS "polygrain examples: MPI not found: the test campaign.mpi is skipped")
+  endif()
+endif()
+
 # The reproduction runner on the tiny preset: every figure example at smoke fidelity through scripts/reproduce.sh
 # (gnuplot included) and scripts/report.sh, which fails if an example fails, draws no figure or writes no
 # summary.json. The smoke grid has too few states for some fits, so their NaN is allowed here (and counted in the

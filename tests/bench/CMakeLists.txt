@@ -51,3 +51,10 @@ if(POLYGRAIN_NATIVE AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     target_compile_options(${_bench} PRIVATE -march=native)
   endforeach()
 endif()
+
+# A campaign's tasks: their measured times at 20×20 (α4 = 100, extrapolated to 10⁴), bytes per task and a simulated
+# schedule of the paper's grid on 16 … 1024 ranks (docs/cluster.md). ~6 min on 2 threads; --quick (10×10) ~1 min.
+add_executable(polygrain_bench_campaign campaign_bench.cpp)
+target_link_libraries(polygrain_bench_campaign PRIVATE polygrain::polygrain)
+polygrain_set_warnings(polygrain_bench_campaign)
+target_compile_options(polygrain_bench_campaign PRIVATE "$<$<NOT:$<CONFIG:Release>>:-O3;-DNDEBUG>")
