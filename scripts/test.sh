@@ -21,6 +21,9 @@ source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 # (51.7 MB to download, 250 MB installed, ~13 s to install), so it is added here and not in setup.sh, which
 # scripts/reproduce.sh shares.
 polygrain_packages+=(python3-vtk9)
+# The MPI executor's tests (campaign.mpi: mpiexec -n 2 and -n 3) need Open MPI; without it they are skipped with a
+# line in the configure output, and everything else is tested.
+polygrain_packages+=(libopenmpi-dev openmpi-bin)
 polygrain_setup
 
 start=$SECONDS
