@@ -47,9 +47,7 @@ campaign_summary run_campaign(Campaign const& c, campaign_store& store, campaign
   for (auto const& t : c.tasks())
     if (o.slice.contains(t.index)) ++sum.tasks;
 
-  auto need = detail::needed_states(c, o.slice);
-  if (o.preparations_only)
-    for (std::size_t s = 0; s < need.size(); ++s) need[s] = o.slice.contains(c.preparation_of(s).index);
+  auto const need = detail::needed_states(c, o);
   std::vector<detail::stored_state<S>> states(c.states().size());
   std::vector<std::size_t> to_prepare;
   for (std::size_t s = 0; s < c.states().size(); ++s) {
@@ -88,22 +86,10 @@ campaign_summary run_campaign(Campaign const& c, campaign_store& store, campaign
   }
   // Phase 2.
   std::vector<std::size_t> jobs;
-  if (o.preparations_only) need.assign(need.size(), false);
   std::vector<std::string> checkpoints(c.states().size());
   for (std::size_t s = 0; s < c.states().size(); ++s) {
-    if (!need[s] || c.states()[s].directions.empty()) continue;
-    if (!states[s].relaxed()) {
-      std::size_t n = 0;
-      for (auto const& t : c.tasks()) n += t.is_probe() && t.state == s && o.slice.contains(t.index);
-      if (n > 0) log(c.states()[s].label + " did not relax: its " + std::to_string(n) + " probe(s) are not run");
-      sum.not_probed += n;
-      continue;
-    }
-    auto const missing = detail::missing_probes(c, store, s, o.slice, &sum.already_done);
-    if (missing.empty()) continue;
-    checkpoints[s] = detail::checkpoint_or_reject(c, store, s, states[s]);
-    if (!states[s].record)
-      throw io_error("campaign: the checkpoint of '" + c.states()[s].label + "' was rejected; run again to prepare it anew");
+    if (!need[s]) continue;
+    auto const missing = detail::probes_to_run(c, store, s, o, states[s], checkpoints[s], sum, log);
     jobs.insert(jobs.end(), missing.begin(), missing.end());
   }
   if (!jobs.empty()) {

@@ -140,26 +140,12 @@ campaign::campaign_summary run_campaign_mpi(Campaign const& c, std::filesystem::
       if (o.log != nullptr) std::fprintf(o.log, "campaign (MPI): %s\n", line.c_str());
     };
     for (auto const& t : c.tasks()) sum.tasks += o.slice.contains(t.index);
-    auto need = campaign::detail::needed_states(c, o.slice);
-    if (o.preparations_only)
-      for (std::size_t s = 0; s < need.size(); ++s) need[s] = o.slice.contains(c.preparation_of(s).index);
+    auto const need = campaign::detail::needed_states(c, o);
     std::vector<campaign::detail::stored_state<S>> states(c.states().size());
     std::vector<std::string> checkpoints(c.states().size());
     std::vector<std::size_t> ready;
     auto probes_of = [&](std::size_t s) {
-      if (c.states()[s].directions.empty() || o.preparations_only) return;
-      if (!states[s].relaxed()) {
-        std::size_t n = 0;
-        for (auto const& t : c.tasks()) n += t.is_probe() && t.state == s && o.slice.contains(t.index);
-        if (n > 0) log(c.states()[s].label + " did not relax: its " + std::to_string(n) + " probe(s) are not run");
-        sum.not_probed += n;
-        return;
-      }
-      auto const missing = campaign::detail::missing_probes(c, store, s, o.slice, &sum.already_done);
-      if (missing.empty()) return;
-      checkpoints[s] = campaign::detail::checkpoint_or_reject(c, store, s, states[s]);
-      if (!states[s].record)
-        throw io_error("the checkpoint of '" + c.states()[s].label + "' was rejected; run again to prepare it anew");
+      auto const missing = campaign::detail::probes_to_run(c, store, s, o, states[s], checkpoints[s], sum, log);
       ready.insert(ready.end(), missing.begin(), missing.end());
     };
     for (std::size_t s = 0; s < c.states().size(); ++s) {

@@ -9,8 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "polygrain/campaign/campaign_options.hpp"
 #include "polygrain/campaign/campaign_record.hpp"
 #include "polygrain/campaign/campaign_store.hpp"
+#include "polygrain/campaign/campaign_summary.hpp"
 #include "polygrain/campaign/campaign_task.hpp"
 #include "polygrain/campaign/result_io.hpp"
 #include "polygrain/campaign/task_slice.hpp"
@@ -48,12 +50,13 @@ std::string checkpoint_or_reject(Campaign const& c, campaign_store& store, std::
   }
 }
 
-/// States the slice needs: those whose preparation is in it, and those with a probe in it.
+/// States the run needs: those whose preparation is in the slice, and (unless preparations_only) those with a probe
+/// in it.
 template <class Campaign>
-std::vector<bool> needed_states(Campaign const& c, task_slice const& slice) {
+std::vector<bool> needed_states(Campaign const& c, campaign_options const& o) {
   std::vector<bool> need(c.states().size(), false);
   for (auto const& t : c.tasks())
-    if (slice.contains(t.index)) need[t.state] = true;
+    if (o.slice.contains(t.index) && (!o.preparations_only || !t.is_probe())) need[t.state] = true;
   return need;
 }
 
@@ -71,6 +74,29 @@ std::vector<std::size_t> missing_probes(Campaign const& c, campaign_store& store
     }
   }
   return out;
+}
+
+/// The slice's probes of the stored state s still to run, by task index, with the state's checkpoint read into
+/// `checkpoint`. None when the run is preparations_only, the state has no directions, every probe is stored (counted
+/// in sum.already_done), or it did not relax (its probes are not applicable: counted in sum.not_probed and logged).
+template <class Campaign, class Log>
+std::vector<std::size_t> probes_to_run(Campaign const& c, campaign_store& store, std::size_t s, campaign_options const& o,
+                                       stored_state<typename Campaign::scalar_type>& st, std::string& checkpoint,
+                                       campaign_summary& sum, Log&& log) {
+  if (o.preparations_only || c.states()[s].directions.empty()) return {};
+  if (!st.relaxed()) {
+    std::size_t n = 0;
+    for (auto const& t : c.tasks()) n += t.is_probe() && t.state == s && o.slice.contains(t.index);
+    if (n > 0) log(c.states()[s].label + " did not relax: its " + std::to_string(n) + " probe(s) are not run");
+    sum.not_probed += n;
+    return {};
+  }
+  auto missing = missing_probes(c, store, s, o.slice, &sum.already_done);
+  if (missing.empty()) return missing;
+  checkpoint = checkpoint_or_reject(c, store, s, st);
+  if (!st.record)
+    throw io_error("campaign: the checkpoint of '" + c.states()[s].label + "' was rejected; run again to prepare it anew");
+  return missing;
 }
 
 /// The record of a probe's outcome, as the store keeps it.
