@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "common/example_cli.hpp"
-#include "polygrain/analysis/elastic_response.hpp"
+#include "polygrain/analysis/state_elasticity.hpp"
 #include "polygrain/campaign/campaign.hpp"
 #include "polygrain/campaign/campaign_results.hpp"
 #include "polygrain/campaign/run_campaign.hpp"
@@ -59,11 +59,10 @@ int run(int argc, char** argv) {
       std::printf("%s: did not relax, not probed\n", states[k].label.c_str());
       continue;
     }
-    std::vector<polygrain::analysis::probe_response<double>> responses;
-    for (auto const& probe : st.probes) responses.push_back(protocol::response_of(probe));
-    auto const e = polygrain::analysis::elastic_from_fourier(responses);
-    std::printf("%s: E = %.4g MPa, nu = %.3f, alpha = %.3f\n", states[k].label.c_str(), e.E / 1e6, e.nu, e.alpha);
-    csv.row(states[k].label, 1, e.E, e.nu, e.alpha);
+    auto const e = polygrain::analysis::elasticity_of(st.probes);  // Fourier sums, least squares if a probe failed
+    std::printf("%s: E = %.4g MPa, nu = %.3f, alpha = %.3f%s%s\n", states[k].label.c_str(), e.E() / 1e6, e.nu(),
+                e.alpha(), e.note.empty() ? "" : "; ", e.note.c_str());
+    csv.row(states[k].label, 1, e.E(), e.nu(), e.alpha());
   }
   return 0;
 }

@@ -19,6 +19,7 @@
 #include "common/state_grid.hpp"
 #include "polygrain/analysis/elastic_response.hpp"
 #include "polygrain/analysis/fabric.hpp"
+#include "polygrain/analysis/state_elasticity.hpp"
 #include "polygrain/analysis/taylor_fits.hpp"
 #include "polygrain/core/error.hpp"
 #include "polygrain/io/csv_writer.hpp"
@@ -29,18 +30,12 @@ namespace examples {
 
 inline constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
 
-/// One probed state of the grid as Figs. 6–9 see it.
-struct elastic_state {
+/// One probed state of the grid as Figs. 6–9 see it: the library's per-state extraction (analysis::elasticity_of:
+/// E, ν, α by the Fourier sums and by least squares, the probe counts, the note), plus the state's flags and fabric.
+struct elastic_state : polygrain::analysis::state_elasticity<double> {
   grid_point point;
   bool relaxed = false;              ///< the reference is an equilibrium (grid_state::relaxed): else no probes
   bool all_relaxed = false;          ///< ... and every intermediate relaxation of its preparation converged
-  std::size_t probes = 0;            ///< directions probed
-  std::size_t probes_unconverged = 0;  ///< probes with a relaxation that hit its cap (kept, flagged)
-  std::size_t probes_failed = 0;       ///< probes with non-finite strains (the sample broke): left out
-  bool has_elastic = false;  ///< E, ν, α were extracted (else they are NaN and `note` says why)
-  bool fourier_ok = false;   ///< by the Fourier sums (needs every direction); else by least squares alone
-  polygrain::analysis::elastic_response<double> fourier;        ///< §1.11 sums: the numbers of the figures
-  polygrain::analysis::elastic_response<double> least_squares;  ///< full compliance fit: errors, asymmetry
   double N = nan_value;     ///< coordination of the interior polygons
   double N0 = nan_value;    ///< N of the q = 0 state at the same p
   double a = nan_value;     ///< 1 − a0 = (N0 − N)/N0
@@ -49,69 +44,29 @@ struct elastic_state {
   double a_se = nan_value;
   double a1 = nan_value, a2 = nan_value;  ///< the anisotropic fabric coefficients (for context)
   bool in_fits = false;     ///< used in the Taylor fits: relaxed, elastic constants and a finite
-  std::string note;         ///< why a number is missing or the state was dropped ("" when all is well)
-
-  /// The extraction the numbers come from: the Fourier sums, or least squares when a direction is missing.
-  polygrain::analysis::elastic_response<double> const& primary() const { return fourier_ok ? fourier : least_squares; }
-  double E() const { return has_elastic ? primary().E : nan_value; }
-  double nu() const { return has_elastic ? primary().nu : nan_value; }
-  double alpha() const { return has_elastic ? primary().alpha : nan_value; }
-  double K() const { return has_elastic ? primary().K : nan_value; }
-  double G() const { return has_elastic ? primary().G : nan_value; }
-  double E_se() const { return has_elastic ? least_squares.E_error : nan_value; }
-  double nu_se() const { return has_elastic ? least_squares.nu_error : nan_value; }
-  double alpha_se() const { return has_elastic ? least_squares.alpha_error : nan_value; }
 };
 
 namespace detail {
 inline void add_note(std::string& note, std::string const& what) { note += (note.empty() ? "" : "; ") + what; }
 }  // namespace detail
 
-/// E, ν, α (Fourier sums and least squares) of one probed state; coordination N from analysis::fabric. N0, a are
-/// filled by elastic_states (they need the q = 0 state of the same pressure). A state that did not relax has no
-/// probes (state_grid does not probe it); a failed probe (NaN strains) is left out, and then the Fourier sums,
-/// which need every direction, give way to least squares over the others.
+/// E, ν, α of one probed state (analysis::elasticity_of); coordination N from analysis::fabric. N0, a are filled by
+/// elastic_states (they need the q = 0 state of the same pressure). A state that did not relax has no probes
+/// (state_grid does not probe it).
 inline elastic_state elastic_of(grid_state const& s) {
   namespace analysis = polygrain::analysis;
   elastic_state e;
+  static_cast<analysis::state_elasticity<double>&>(e) = analysis::elasticity_of(s.probes);
   e.point = s.point;
   e.relaxed = s.relaxed;
   e.all_relaxed = s.all_relaxed;
-  e.probes = s.probes.size();
-  std::vector<analysis::probe_response<double>> responses;
-  for (auto const& pr : s.probes) {
-    if (!pr.converged()) ++e.probes_unconverged;
-    auto const r = polygrain::protocol::response_of(pr);
-    if (std::isfinite(r.elastic.de) && std::isfinite(r.elastic.dgamma))
-      responses.push_back(r);
-    else
-      ++e.probes_failed;
-  }
-  if (!s.relaxed) detail::add_note(e.note, "reference state not relaxed (not probed; dropped from the fits)");
-  if (s.relaxed && !s.all_relaxed)
-    detail::add_note(e.note, "an intermediate relaxation of the preparation hit its cap");
-  if (e.probes_unconverged > 0)
-    detail::add_note(e.note, std::to_string(e.probes_unconverged) + " probe relaxation(s) hit the cap (kept)");
-  if (e.probes_failed > 0)
-    detail::add_note(e.note, std::to_string(e.probes_failed) + " probe(s) failed (sample broke): left out; E, nu, "
-                             "alpha by least squares over the other directions");
-  if (s.probes.empty()) {
-    if (s.relaxed) detail::add_note(e.note, "no probes");
-  } else {
-    try {
-      e.least_squares = analysis::elastic_from_least_squares(responses);
-      if (e.probes_failed == 0) {
-        e.fourier = analysis::elastic_from_fourier(responses);
-        e.fourier_ok = true;
-      }
-      auto const& r = e.primary();
-      e.has_elastic = std::isfinite(r.E) && std::isfinite(r.nu) && std::isfinite(r.alpha);
-      if (!e.has_elastic) detail::add_note(e.note, "non-finite elastic constants");
-    } catch (std::exception const& ex) {
-      e.fourier_ok = false;
-      detail::add_note(e.note, std::string("elastic constants not computable: ") + ex.what());
-    }
-  }
+  // The state's own notes come first, then the extraction's.
+  std::string note;
+  if (!s.relaxed) detail::add_note(note, "reference state not relaxed (not probed; dropped from the fits)");
+  if (s.relaxed && !s.all_relaxed) detail::add_note(note, "an intermediate relaxation of the preparation hit its cap");
+  if (!e.note.empty()) detail::add_note(note, e.note);
+  if (s.probes.empty() && s.relaxed) detail::add_note(note, "no probes");
+  e.note = note;
   try {
     e.N = analysis::fabric<double>::from_records(s.contacts, s.on_contour, 1.0).coordination();
   } catch (std::exception const& ex) {

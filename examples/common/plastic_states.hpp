@@ -19,38 +19,22 @@
 #include "polygrain/analysis/fabric.hpp"
 #include "polygrain/core/error.hpp"
 #include "polygrain/analysis/plastic_response.hpp"
+#include "polygrain/analysis/state_flow_rule.hpp"
 #include "polygrain/analysis/probe_response.hpp"
 #include "polygrain/io/json_writer.hpp"
 #include "polygrain/protocol/probe_result.hpp"
 
 namespace examples {
 
-/// One probed state as Figs. 10, 11 and 14 read it.
-struct plastic_state {
+/// One probed state as Figs. 10, 11 and 14 read it: the library's per-state extraction (analysis::flow_rule_of: φ,
+/// ψ, h over the full circle and over the loading branch, the lobe ratio, the probe counts, the note), plus the
+/// state's flags and fabric.
+struct plastic_state : polygrain::analysis::state_flow_rule<double> {
   grid_point point;
   std::string name;
   bool relaxed =
       false;  ///< the reference is an equilibrium (false: flagged, dropped from every fit; model.md erratum 24)
   bool all_relaxed = false;  ///< ... and every intermediate relaxation of its preparation converged too
-  std::size_t probes = 0;    ///< probe directions in the grid (0: the grid did not probe an unrelaxed reference)
-  std::size_t probes_unconverged = 0;  ///< probes with a relaxation that hit its cap (flagged, kept)
-  std::size_t probes_failed = 0;       ///< probes without finite strains (the sample collapsed): left out
-  bool analysed = false;              ///< plastic_from_envelope succeeded on the full circle
-  std::string note;                   ///< why not (its error message) and other remarks, empty otherwise
-  /// The full circle of probes: the paper's definition of φ, ψ, h (Eq. yd), the primary reading of Figs. 10, 11
-  /// and 14. Valid iff analysed.
-  polygrain::analysis::plastic_response<double> plastic;
-  /// The alternative reading "loading branch": the same analysis over the probes of the axial-loading half
-  /// θ ∈ [0°, 180°] (dq ≥ 0) only. It equals the full-circle one wherever the unloading half is elastic (q > 0); at
-  /// q = 0 the envelope can have a second lobe on the lateral-loading side (dq < 0, the mirror mechanism of an
-  /// isotropic state), which the full circle may pick instead of the axial-loading one. Reported beside the
-  /// primary so that the effect of that choice is visible; it is never the one compared first.
-  polygrain::analysis::plastic_response<double> loading;
-  bool loading_ok = false;  ///< `loading` is valid
-  /// max |dε^p|/|dσ| over the probes with dq < 0 divided by the max over dq ≥ 0: ≪ 1 with one lobe, ~1 with two.
-  double lobe_ratio = std::numeric_limits<double>::quiet_NaN();
-  std::vector<double> theta;      ///< θ of the probes analysed, in the order of plastic's profiles (degrees)
-  std::vector<bool> converged;    ///< their convergence flags
   // Fabric of the reference (interior polygons).
   bool fabric_ok = false;
   double N = std::numeric_limits<double>::quiet_NaN();    ///< coordination
@@ -77,48 +61,7 @@ inline std::vector<plastic_state> plastic_states(std::vector<grid_state> const& 
     s.name = g.point.name();
     s.relaxed = g.relaxed;
     s.all_relaxed = g.all_relaxed;
-    s.probes = g.probes.size();
-    std::vector<analysis::probe_response<double>> responses, half;
-    double max_up = 0, max_down = 0;
-    for (auto const& pr : g.probes) {
-      auto const r = polygrain::protocol::response_of(pr);
-      if (!std::isfinite(r.plastic.de) || !std::isfinite(r.plastic.dgamma) || !std::isfinite(r.total.de) ||
-          !std::isfinite(r.total.dgamma)) {
-        ++s.probes_failed;
-        continue;
-      }
-      if (!pr.converged()) ++s.probes_unconverged;
-      responses.push_back(r);
-      double const t = analysis::detail::probe_wrap_360(pr.theta), m = r.plastic.magnitude() / r.magnitude;
-      if (t <= 180) {
-        half.push_back(r);
-        max_up = std::max(max_up, m);
-      } else {
-        max_down = std::max(max_down, m);
-      }
-      s.theta.push_back(pr.theta);
-      s.converged.push_back(pr.converged());
-    }
-    if (s.probes == 0) {
-      s.note = "not probed";
-    } else {
-      try {
-        s.plastic = analysis::plastic_from_envelope(responses);
-        s.analysed = true;
-      } catch (std::exception const& e) {
-        s.note = e.what();
-      }
-      try {
-        s.loading = analysis::plastic_from_envelope(half);
-        s.loading_ok = true;
-      } catch (std::exception const& e) {
-        s.note += (s.note.empty() ? "" : "; ") + std::string("loading branch: ") + e.what();
-      }
-      if (max_up > 0) s.lobe_ratio = max_down / max_up;
-    }
-    if (s.probes_failed > 0)
-      s.note += (s.note.empty() ? "" : "; ") + std::to_string(s.probes_failed) + " of " + std::to_string(s.probes) +
-                " probes failed (no finite strain) and are left out";
+    static_cast<analysis::state_flow_rule<double>&>(s) = analysis::flow_rule_of(g.probes);
     try {
       auto const f = analysis::fabric<double>::from_records(g.contacts, g.on_contour, 1.0);
       s.N = f.coordination();

@@ -65,6 +65,8 @@
 #include "polygrain/analysis/isotropy_limit.hpp"
 #include "polygrain/analysis/plastic_response.hpp"
 #include "polygrain/analysis/probe_response.hpp"
+#include "polygrain/analysis/state_elasticity.hpp"
+#include "polygrain/analysis/state_flow_rule.hpp"
 #include "polygrain/analysis/strain_gauge.hpp"
 #include "polygrain/analysis/taylor_fits.hpp"
 
