@@ -89,13 +89,15 @@ int run(int argc, char** argv) {
   o.preparations_only = ro.prepare_only;
   o.timings = timings;
   int rc = 0;
+  if (ro.status && launched_by_mpiexec())
+    throw polygrain::invalid_argument("campaign_runner: --status is a serial check; run it without mpiexec");
   if (ro.status) {
     polygrain::campaign::campaign_store store(root);
     auto const st = polygrain::campaign::status_of(c, store, ro.slice);
-    std::printf("campaign_runner: %s: %zu task(s) in slice %s: %zu done, %zu not applicable, %zu missing, %zu "
-                "rejected\n",
+    std::printf("campaign_runner: %s: %zu task(s) in slice %s: %zu done, %zu not applicable, %zu missing (%zu of "
+                "them with an unusable file)\n",
                 root.string().c_str(), st.tasks, ro.slice.str().c_str(), st.done, st.not_applicable, st.missing.size(),
-                st.rejected);
+                st.unusable);
     for (auto const& m : st.missing) std::printf("  missing: %s\n", m.c_str());
     rc = st.complete() ? 0 : 3;
   } else if (launched_by_mpiexec()) {

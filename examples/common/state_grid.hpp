@@ -123,6 +123,8 @@ void record_state(polygrain::campaign::campaign_state<double> const& st, Sim con
 
 inline grid_state load_state(polygrain::campaign::campaign_results<double>::state const& stored, grid_point const& pt) {
   auto const& dir = stored.folder;
+  if (!stored.failure.empty())
+    throw polygrain::numerical_error("state grid: the preparation of " + pt.name() + " failed: " + stored.failure);
   grid_state s;
   s.point = pt;
   auto const rows = read_numbers(dir / "state.csv");

@@ -53,8 +53,10 @@ for k in 1 2 3; do run slices --task "$k/3"; done
 same slices
 for k in 1 2 3; do run twophase --task "$k/3" --prepare-only; done
 [[ -z "$(find "$(store twophase)" -name 'probe-*.record')" ]] || { echo "FAIL: --prepare-only ran probes"; exit 1; }
-for k in 1 2 3; do run twophase --task "$k/3"; done
-grep -h "prepared" "$work/twophase.log" | grep -q ", 0 prepared," || { cat "$work/twophase.log"; echo "FAIL: a probe slice prepared a state again"; exit 1; }
+for k in 1 2 3; do
+  run twophase --task "$k/3"
+  grep -q ", 0 prepared," "$work/twophase.log" || { cat "$work/twophase.log"; echo "FAIL: probe slice $k/3 prepared a state again"; exit 1; }
+done
 same twophase
 
 # SIGTERM after 3 completed probes, then resume.
@@ -62,7 +64,7 @@ same twophase
 pid=$!
 trap 'kill "$pid" 2>/dev/null || true' EXIT # never leave it writing into a store this script deletes
 for _ in $(seq 1 6000); do
-  n=$(find "$(store killed)" -name 'probe-*.record' 2>/dev/null | wc -l)
+  n=$( (find "$(store killed)" -name 'probe-*.record' 2>/dev/null || true) | wc -l) # the store may not exist yet
   ((n >= 3)) && break
   kill -0 "$pid" 2>/dev/null || break
   sleep 0.02

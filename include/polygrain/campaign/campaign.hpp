@@ -103,6 +103,7 @@ class campaign {
                           p.relaxation.unbalanced_force, p.relaxation.kinetic_energy, p.relaxation.max_time,
                           p.relaxation.max_stress_error})
       h.add(x);
+    h.add(int(p.material.friction));
     h.add(int(p.damping));
     h.add(int(p.shape));
     h.add(p.relax_last_stage_only);
@@ -118,12 +119,22 @@ class campaign {
   }
 
   /// The preparation task of `state`: a fresh laboratory loaded to (p, q) by protocol::prepare_state, saved, and
-  /// described by the recorder. `progress` counts ramps.
+  /// described by the recorder. `progress` counts ramps. A numerical_error on the way gives a prepared_state with its
+  /// `failure` and nothing else (its probes are then not applicable); any other exception propagates.
   prepared_state<scalar_type> prepare(std::size_t state, io::progress_meter* progress = nullptr) const {
     auto const& s = m_states.at(state);
     Sim sim = m_make_lab();
     prepared_state<scalar_type> out;
-    out.report = protocol::prepare_state(sim, s.p, s.q, m_parameters, progress);
+    try {
+      out.report = protocol::prepare_state(sim, s.p, s.q, m_parameters, progress);
+    } catch (numerical_error const& e) {
+      // The sample broke on the way (a blow-up, a state it cannot hold): a result too, recorded and never retried.
+      out.report = {};
+      out.report.p = s.p;
+      out.report.q = s.q;
+      out.failure = e.what();
+      return out;
+    }
     std::ostringstream ck(std::ios::binary);
     sim.save(ck);
     out.checkpoint = ck.str();

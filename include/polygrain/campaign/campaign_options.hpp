@@ -9,7 +9,7 @@
 namespace polygrain::campaign {
 
 struct campaign_options {
-  unsigned threads = 1;    ///< worker threads (run_campaign), or per MPI rank (run_campaign_mpi: its master uses 1)
+  unsigned threads = 1;    ///< worker threads of run_campaign (run_campaign_mpi runs one task per worker rank)
   task_slice slice;        ///< the tasks to run: 1/1 = all
   /// Run the slice's preparations only (phase 1), e.g. the first array job of a batch run whose second array, started
   /// after it, runs the probes without any slice preparing a state another slice owns (docs/cluster.md).

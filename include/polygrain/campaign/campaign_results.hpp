@@ -19,7 +19,8 @@ struct campaign_results {
     std::filesystem::path folder;  ///< the state's folder in the store: the recorder's files are there
     /// In direction order; empty when the state did not relax (its probes are not applicable).
     std::vector<protocol::probe_result<S>> probes;
-    bool relaxed() const noexcept { return preparation.relaxation.converged; }
+    std::string failure;  ///< why the preparation stopped (numerical_error), empty when it ran to its end
+    bool relaxed() const noexcept { return failure.empty() && preparation.relaxation.converged; }
   };
   std::vector<state> states;  ///< in campaign::states() order
 };
@@ -37,6 +38,7 @@ campaign_results<typename Campaign::scalar_type> read_results(Campaign const& c,
     auto const rec = store.get(c.record_path(t), c.fingerprint(t), c.task_id(t));
     if (!t.is_probe()) {
       st.preparation = read_preparation_report<S>(rec);
+      if (rec.text("failure") != "-") st.failure = rec.text("failure");
       st.folder = store.path(c.states()[t.state].label);
     } else {
       st.probes.push_back(read_probe_result<S>(rec));

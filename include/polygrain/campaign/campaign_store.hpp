@@ -7,7 +7,8 @@
 // Every file appears complete or not at all: a state's folder is written privately and renamed into place, a probe
 // record is written to a private name and renamed. A killed run therefore leaves at most some private scratch
 // names behind (*.tmp<digits>, ignored; safe to delete when no run is active) and loses only the tasks in flight. Several processes (task slices,
-// ctest -j) may share a store: the first to finish a task wins, an identical late copy is dropped.
+// ctest -j) may share a store: a task done twice gives the same bytes; of a state folder the first copy stays, of a
+// probe record the last.
 #pragma once
 
 #include <cinttypes>
@@ -57,6 +58,37 @@ class campaign_store {
     }
   }
 
+  /// The preparation record of the state `label`, as find(); but a folder whose record is missing or unusable is moved
+  /// aside whole (<label>.rejected), since its checkpoint and probes cannot be trusted without it.
+  std::optional<campaign_record> find_preparation(std::string const& label, std::string const& fingerprint,
+                                                  std::string const& task) {
+    auto const dir = path(label), file = dir / "preparation.record";
+    if (!std::filesystem::exists(dir)) return std::nullopt;
+    if (!std::filesystem::exists(file)) {
+      reject(dir, "the folder holds no preparation.record (left by an interrupted or foreign run)");
+      return std::nullopt;
+    }
+    try {
+      return campaign_record::parse(read_bytes(file), file.string(), fingerprint, task);
+    } catch (io_error const& e) {
+      reject(dir, e.what());
+      return std::nullopt;
+    }
+  }
+
+  /// What find() would find, without moving anything (the read-only check of status_of).
+  enum class file_state { good, missing, unusable };
+  file_state inspect(std::string const& relative, std::string const& fingerprint, std::string const& task) const {
+    auto const file = path(relative);
+    if (!std::filesystem::exists(file)) return file_state::missing;
+    try {
+      campaign_record::parse(read_bytes(file), file.string(), fingerprint, task);
+      return file_state::good;
+    } catch (io_error const&) {
+      return file_state::unusable;
+    }
+  }
+
   /// The record at `relative`, or io_error naming the file and why it cannot be used (what the analysis calls:
   /// a missing result is an error there, not a task to run).
   campaign_record get(std::string const& relative, std::string const& fingerprint, std::string const& task) const {
@@ -81,9 +113,10 @@ class campaign_store {
   }
 
   /// A prepared state as the folder `label` (see the layout above), written privately and renamed into place. If the
-  /// folder appeared meanwhile (another process finished the same task), it is kept and this copy dropped.
+  /// folder appeared meanwhile with a good record of the same task (another process finished it first), it is kept
+  /// and this copy dropped; a folder in the way without one is moved aside and this copy put in its place.
   template <class S>
-  void put_state(std::string const& label, prepared_state<S> const& st, campaign_record record) const {
+  void put_state(std::string const& label, prepared_state<S> const& st, campaign_record record) {
     namespace fs = std::filesystem;
     fs::path const dir = path(label), tmp = dir.string() + ".tmp" + unique_suffix();
     fs::create_directories(tmp);
@@ -95,11 +128,23 @@ class campaign_store {
       write_bytes(tmp / f.first, f.second);
     }
     write_preparation_report(record, st.report);
-    record.count("checkpoint.bytes", st.checkpoint.size()).text("checkpoint.checksum", checksum_of(st.checkpoint));
+    record.count("checkpoint.bytes", st.checkpoint.size())
+        .text("checkpoint.checksum", checksum_of(st.checkpoint))
+        .text("failure", st.failure.empty() ? "-" : st.failure);
     write_bytes(tmp / "preparation.record", record.str());
-    std::error_code ec;
+    std::error_code ec, ignored;
     fs::rename(tmp, dir, ec);
-    if (ec) fs::remove_all(tmp, ec);
+    if (!ec) return;
+    if (inspect(label + "/preparation.record", record.fingerprint(), record.task()) == file_state::good) {
+      fs::remove_all(tmp, ignored);
+      return;
+    }
+    reject(dir, "in the way of a new preparation of '" + record.task() + "' (no usable preparation.record)");
+    fs::rename(tmp, dir, ec);
+    if (ec) {
+      fs::remove_all(tmp, ignored);
+      throw io_error("campaign store: cannot rename a prepared state into place as '" + dir.string() + "': " + ec.message());
+    }
   }
 
   /// The checkpoint bytes of the state `label`, checked against the size and checksum its preparation record holds;

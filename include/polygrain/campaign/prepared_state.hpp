@@ -17,9 +17,12 @@ struct prepared_state {
   protocol::preparation_report<S> report;
   std::string checkpoint;                                   ///< Sim::save() of the prepared laboratory
   std::vector<std::pair<std::string, std::string>> files;   ///< (file name, contents) from the recorder
+  /// Empty when the preparation ran to its end; else why it stopped (numerical_error: the sample broke). A failed
+  /// preparation is stored like any other, without checkpoint or recorder files, and its probes are not applicable.
+  std::string failure;
 
   /// The final relaxation converged: the state is an equilibrium and may be probed (docs/model.md erratum 24).
-  bool relaxed() const noexcept { return report.relaxation.converged; }
+  bool relaxed() const noexcept { return failure.empty() && report.relaxation.converged; }
 };
 
 }  // namespace polygrain::campaign

@@ -136,7 +136,7 @@ template <class S>
 std::string pack_prepared_state(prepared_state<S> const& st, std::string const& fingerprint, std::string const& task) {
   campaign_record r(fingerprint, task);
   write_preparation_report(r, st.report);
-  r.count("files", st.files.size());
+  r.count("files", st.files.size()).text("failure", st.failure.empty() ? "-" : st.failure);
   std::string out;
   auto chunk = [&](std::string const& b) { out += std::to_string(b.size()) + "\n" + b; };
   chunk(r.str());
@@ -164,6 +164,7 @@ prepared_state<S> unpack_prepared_state(std::string const& bytes, std::string co
   auto const r = campaign_record::parse(chunk(), name, fingerprint, task);
   prepared_state<S> st;
   st.report = read_preparation_report<S>(r);
+  if (r.text("failure") != "-") st.failure = r.text("failure");
   st.checkpoint = chunk();
   for (std::uint64_t k = 0, n = r.count("files"); k < n; ++k) {
     auto file = chunk();

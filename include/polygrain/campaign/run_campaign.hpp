@@ -43,19 +43,25 @@ campaign_summary run_campaign(Campaign const& c, campaign_store& store, campaign
     std::fprintf(o.timings, "%s,%.3f\n", task.c_str(), std::chrono::duration<double>(clock::now() - t0).count());
     std::fflush(o.timings);
   };
+  o.slice.validate();
   campaign_summary sum;
   for (auto const& t : c.tasks())
     if (o.slice.contains(t.index)) ++sum.tasks;
 
+  // What the store holds: the states (validated, their checkpoints too where probes remain) and the probes to run.
   auto const need = detail::needed_states(c, o);
   std::vector<detail::stored_state<S>> states(c.states().size());
-  std::vector<std::size_t> to_prepare;
+  std::vector<std::string> checkpoints(c.states().size());
+  std::vector<std::size_t> to_prepare, jobs;
   for (std::size_t s = 0; s < c.states().size(); ++s) {
     if (!need[s]) continue;
     states[s] = detail::find_state(c, store, s);
-    bool const mine = o.slice.contains(c.preparation_of(s).index);
-    if (states[s].record)
-      sum.already_done += mine;
+    if (states[s].record) {
+      auto const missing = detail::probes_to_run(c, store, s, o, states[s], checkpoints[s], sum, log);
+      jobs.insert(jobs.end(), missing.begin(), missing.end());
+    }
+    if (states[s].record)  // still: a checkpoint that did not match took the state aside
+      sum.already_done += o.slice.contains(c.preparation_of(s).index);
     else
       to_prepare.push_back(s);
   }
@@ -81,17 +87,15 @@ campaign_summary run_campaign(Campaign const& c, campaign_store& store, campaign
       if (!states[s].record)
         throw io_error("campaign: the state '" + c.states()[s].label + "' was prepared but its record in " +
                        store.root().string() + " cannot be read back");
+      auto const missing = detail::probes_to_run(c, store, s, o, states[s], checkpoints[s], sum, log);
+      if (!states[s].record)
+        throw io_error("campaign: the checkpoint of '" + c.states()[s].label + "', just written to " +
+                       store.root().string() + ", does not match its record (is the store's disk failing?)");
+      jobs.insert(jobs.end(), missing.begin(), missing.end());
     }
     sum.prepared = to_prepare.size();
   }
   // Phase 2.
-  std::vector<std::size_t> jobs;
-  std::vector<std::string> checkpoints(c.states().size());
-  for (std::size_t s = 0; s < c.states().size(); ++s) {
-    if (!need[s]) continue;
-    auto const missing = detail::probes_to_run(c, store, s, o, states[s], checkpoints[s], sum, log);
-    jobs.insert(jobs.end(), missing.begin(), missing.end());
-  }
   if (!jobs.empty()) {
     detail::longest_first(jobs, [&](std::size_t k) {
       auto const& t = c.tasks()[k];

@@ -17,7 +17,12 @@ struct task_slice {
 
   /// Task k (0-based index in campaign::tasks()) belongs to slice K/N when k mod N = K − 1: every N-th task from K,
   /// so that each slice gets its share of the preparations and of every state's probes.
-  bool contains(std::size_t task_index) const noexcept { return task_index % count == number - 1; }
+  bool contains(std::size_t task_index) const noexcept { return count > 0 && task_index % count == number - 1; }
+  /// invalid_argument unless 1 ≤ K ≤ N (what parse() guarantees; the executors check a slice built by hand).
+  void validate() const {
+    if (count < 1 || number < 1 || number > count)
+      throw invalid_argument("task slice " + str() + ": expected 1 <= K <= N");
+  }
   bool whole() const noexcept { return count == 1; }
   std::string str() const { return std::to_string(number) + "/" + std::to_string(count); }
 

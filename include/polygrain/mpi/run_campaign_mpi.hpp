@@ -15,10 +15,12 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <deque>
 #include <exception>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
@@ -112,12 +114,20 @@ void worker(Campaign const& c, MPI_Comm comm) {
 }
 }  // namespace detail
 
-/// Runs options.slice of `c` into the store at `store_root` on every rank of `comm` (collective: every rank calls
-/// it with the same campaign). options.threads is not used by the workers (one task per rank at a time); the
-/// summary is rank 0's (the other ranks return an empty one).
+/// Runs options.slice of `c` into the store at `store_root` on every rank of `user_comm` (collective: every rank
+/// calls it with the same campaign; the executor talks on a duplicate of it). options.threads is not used by the
+/// workers (one task per rank at a time). The summary is rank 0's (the other ranks return an empty one).
 template <class Campaign>
-campaign::campaign_summary run_campaign_mpi(Campaign const& c, std::filesystem::path const& store_root, MPI_Comm comm,
-                                            campaign::campaign_options const& o = {}) {
+campaign::campaign_summary run_campaign_mpi(Campaign const& c, std::filesystem::path const& store_root,
+                                            MPI_Comm user_comm, campaign::campaign_options const& o = {}) {
+  o.slice.validate();
+  // A communicator of its own, so that no message of the caller's can be taken for a task or a result.
+  struct duplicate {
+    MPI_Comm comm = MPI_COMM_NULL;
+    explicit duplicate(MPI_Comm from) { MPI_Comm_dup(from, &comm); }
+    ~duplicate() { MPI_Comm_free(&comm); }
+  } const own(user_comm);
+  MPI_Comm const comm = own.comm;
   int rank = 0, size = 1;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &size);
@@ -154,8 +164,11 @@ campaign::campaign_summary run_campaign_mpi(Campaign const& c, std::filesystem::
       if (!states[s].record) {
         ready.push_back(c.preparation_of(s).index);
       } else {
-        sum.already_done += o.slice.contains(c.preparation_of(s).index);
         probes_of(s);
+        if (states[s].record)
+          sum.already_done += o.slice.contains(c.preparation_of(s).index);
+        else  // its checkpoint did not match its record: the state went aside, prepare it again
+          ready.push_back(c.preparation_of(s).index);
       }
     }
     auto cost = [&](std::size_t k) {
@@ -208,6 +221,8 @@ campaign::campaign_summary run_campaign_mpi(Campaign const& c, std::filesystem::
         ++sum.prepared;
         std::size_t const before = ready.size();
         probes_of(t.state);
+        if (!states[t.state].record)
+          throw io_error("the checkpoint of '" + c.states()[t.state].label + "', just stored, does not match its record");
         meter.add_total(double(ready.size() - before));
       }
       if (o.timings != nullptr) {

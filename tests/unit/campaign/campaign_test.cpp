@@ -137,6 +137,8 @@ TEST_CASE("task_slice parses K/N and splits the task list into disjoint, complet
     for (std::size_t n = 1; n <= 3; ++n) owners += pc::task_slice{n, 3}.contains(k);
     CHECK(owners == 1);
   }
+  CHECK_THROWS_WITH((pc::task_slice{0, 3}.validate()), Catch::Contains("0/3"));
+  CHECK_FALSE((pc::task_slice{1, 0}.contains(5)));
   for (char const* bad : {"0/3", "4/3", "1/0", "3", "/3", "1/", "a/b", "-1/3", "1/3x", "99999999999/99999999999"})
     CHECK_THROWS_WITH(pc::task_slice::parse(bad), Catch::Contains(std::string("'") + bad + "'"));
 }
@@ -225,32 +227,48 @@ TEST_CASE("a damaged store is repaired by a rerun: missing, corrupt, foreign and
   fs::copy_file(d.path / "iso/probe-001.record", d.path / "shear/probe-000.record", fs::copy_options::overwrite_existing);
 
   pc::campaign_store store_d(d.path, nullptr);
-  auto const status = pc::status_of(c, store_d);
+  auto const status = pc::status_of(c, store_d);  // reads only
   CHECK_FALSE(status.complete());
   CHECK(status.missing == std::vector<std::string>{"probe iso 0", "probe iso 2", "probe shear 0"});
-  CHECK(status.rejected == 2);
-  CHECK(fs::exists(d.path / "iso/probe-002.record.rejected"));
-  CHECK(fs::exists(d.path / "shear/probe-000.record.rejected"));
+  CHECK(status.unusable == 2);
+  CHECK(fs::exists(d.path / "iso/probe-002.record"));
   CHECK_THROWS_WITH(pc::read_results(c, store_d), Catch::Contains("iso/probe-000.record") && Catch::Contains("missing"));
 
   auto const sum = pc::run_campaign(c, store_d, quiet(1));
   CHECK(sum.probed == 3);
+  CHECK(sum.rejected == 2);
+  CHECK(fs::exists(d.path / "iso/probe-002.record.rejected"));
+  CHECK(fs::exists(d.path / "shear/probe-000.record.rejected"));
   CHECK(pc::status_of(c, store_d).complete());
-  auto repaired = files_of(d.path);
-  for (auto it = repaired.begin(); it != repaired.end();)
-    it = it->first.find(".rejected") != std::string::npos || it->first.find(".tmp") != std::string::npos ? repaired.erase(it) : std::next(it);
-  CHECK(repaired == reference);
+  auto without_aside = [](fs::path const& root) {
+    auto f = files_of(root);
+    for (auto it = f.begin(); it != f.end();)
+      it = it->first.find(".rejected") != std::string::npos || it->first.find(".tmp") != std::string::npos ? f.erase(it)
+                                                                                                          : std::next(it);
+    return f;
+  };
+  CHECK(without_aside(d.path) == reference);
 
-  // A corrupt checkpoint takes its state (and its probes) out; the rerun prepares it again, to the same bytes.
+  // A corrupt checkpoint, found by the run that needs it (a probe of its state is missing), takes its state folder
+  // aside; the same run prepares the state again and runs its probes, to the same bytes.
   std::string ck = pc::campaign_store::read_bytes(d.path / "shear/reference.ckpt");
   ck[ck.size() / 3] ^= 4;
   write_file(d.path / "shear/reference.ckpt", ck);
+  fs::remove(d.path / "shear/probe-001.record");
   pc::campaign_store store_e(d.path, nullptr);
-  auto const st2 = pc::status_of(c, store_e);
-  CHECK(st2.rejected == 1);
-  CHECK(st2.missing.size() == 4);  // the preparation and its 3 probes
-  pc::run_campaign(c, store_e, quiet(2));
+  auto const again = pc::run_campaign(c, store_e, quiet(2));
+  CHECK(again.rejected == 1);
+  CHECK(again.prepared == 1);
+  CHECK(again.probed == 3);
   CHECK(files_of(d.path / "shear") == files_of(a.path / "shear"));
+
+  // A folder in the way of a preparation without a usable record (here: its record deleted) goes aside whole.
+  fs::remove(d.path / "iso/preparation.record");
+  pc::campaign_store store_g(d.path, nullptr);
+  auto const third = pc::run_campaign(c, store_g, quiet(2));
+  CHECK(third.prepared == 1);
+  CHECK(third.probed == 3);
+  CHECK(without_aside(d.path) == reference);
 
   // Another campaign (other parameters, same labels) finds every file foreign and never uses it.
   auto prm = tiny_parameters();
@@ -260,6 +278,32 @@ TEST_CASE("a damaged store is repaired by a rerun: missing, corrupt, foreign and
   auto const st3 = pc::status_of(other, store_f);
   CHECK(st3.done == 0);
   CHECK(st3.missing.size() == 8);
+  CHECK(st3.unusable == 2);  // the two preparation records; the probes are missing with their states
+}
+
+TEST_CASE("a preparation that fails with a numerical_error is recorded, and its probes are not applicable",
+          "[campaign]") {
+  auto const prm = tiny_parameters();
+  auto const sample = std::make_shared<polygrain::geometry::sample<double> const>(polygrain::geometry::build_sample(
+      polygrain::geometry::voronoi_tessellation<double>(5, 5, prm.material.ell, 1)));
+  // 1 nPa: below what double resolves at this kn (prepare_state refuses it with a numerical_error).
+  std::vector<pc::campaign_state<double>> states{
+      pc::state_at<double>("unresolvable", 1e-9, 0.0, protocol::probe_directions<double>(3), 1e-12)};
+  pc::campaign<lab> c("campaign_test failed preparation", states, prm,
+                      [sample, prm] { return protocol::make_lab_simulation(*sample, prm); });
+  scratch_folder a("failed");
+  pc::campaign_store store(a.path, nullptr);
+  auto const sum = pc::run_campaign(c, store, quiet(1));
+  CHECK(sum.prepared == 1);
+  CHECK(sum.not_probed == 3);
+  auto const st = pc::status_of(c, store);
+  CHECK(st.complete());
+  CHECK(st.not_applicable == 3);
+  auto const results = pc::read_results(c, store);
+  CHECK_THAT(results.states[0].failure, Catch::Contains("prepare_state"));
+  CHECK_FALSE(results.states[0].relaxed());
+  auto const rerun = pc::run_campaign(c, store, quiet(1));  // recorded: never retried
+  CHECK(rerun.prepared == 0);
 }
 
 TEST_CASE("a state that does not relax is prepared, and its probes are not applicable", "[campaign]") {

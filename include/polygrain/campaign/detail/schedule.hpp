@@ -24,7 +24,8 @@ template <class S>
 struct stored_state {
   std::optional<campaign_record> record;
   protocol::preparation_report<S> report;
-  bool relaxed() const { return record && report.relaxation.converged; }
+  bool failed = false;  ///< the preparation stopped with a numerical_error (recorded; its probes are not applicable)
+  bool relaxed() const { return record && !failed && report.relaxation.converged; }
 };
 
 /// The state's preparation from the store, validated (a bad record is rejected there and the state is missing).
@@ -32,8 +33,11 @@ template <class Campaign>
 stored_state<typename Campaign::scalar_type> find_state(Campaign const& c, campaign_store& store, std::size_t s) {
   stored_state<typename Campaign::scalar_type> out;
   auto const& t = c.preparation_of(s);
-  out.record = store.find(c.record_path(t), c.fingerprint(t), c.task_id(t));
-  if (out.record) out.report = read_preparation_report<typename Campaign::scalar_type>(*out.record);
+  out.record = store.find_preparation(c.states()[s].label, c.fingerprint(t), c.task_id(t));
+  if (out.record) {
+    out.report = read_preparation_report<typename Campaign::scalar_type>(*out.record);
+    out.failed = out.record->text("failure") != "-";
+  }
   return out;
 }
 
@@ -79,6 +83,8 @@ std::vector<std::size_t> missing_probes(Campaign const& c, campaign_store& store
 /// The slice's probes of the stored state s still to run, by task index, with the state's checkpoint read into
 /// `checkpoint`. None when the run is preparations_only, the state has no directions, every probe is stored (counted
 /// in sum.already_done), or it did not relax (its probes are not applicable: counted in sum.not_probed and logged).
+/// When its checkpoint does not match its record, the state's folder is rejected and `st` reset: the caller then
+/// prepares the state again (and calls this once more).
 template <class Campaign, class Log>
 std::vector<std::size_t> probes_to_run(Campaign const& c, campaign_store& store, std::size_t s, campaign_options const& o,
                                        stored_state<typename Campaign::scalar_type>& st, std::string& checkpoint,
@@ -87,15 +93,20 @@ std::vector<std::size_t> probes_to_run(Campaign const& c, campaign_store& store,
   if (!st.relaxed()) {
     std::size_t n = 0;
     for (auto const& t : c.tasks()) n += t.is_probe() && t.state == s && o.slice.contains(t.index);
-    if (n > 0) log(c.states()[s].label + " did not relax: its " + std::to_string(n) + " probe(s) are not run");
+    if (n > 0)
+      log(c.states()[s].label + (st.failed ? " failed in its preparation (" + st.record->text("failure") + ")"
+                                           : std::string(" did not relax")) +
+          ": its " + std::to_string(n) + " probe(s) are not run");
     sum.not_probed += n;
     return {};
   }
-  auto missing = missing_probes(c, store, s, o.slice, &sum.already_done);
-  if (missing.empty()) return missing;
-  checkpoint = checkpoint_or_reject(c, store, s, st);
-  if (!st.record)
-    throw io_error("campaign: the checkpoint of '" + c.states()[s].label + "' was rejected; run again to prepare it anew");
+  std::size_t stored = 0;
+  auto missing = missing_probes(c, store, s, o.slice, &stored);
+  if (!missing.empty() && checkpoint.empty()) {
+    checkpoint = checkpoint_or_reject(c, store, s, st);
+    if (!st.record) return {};  // the folder went aside with its probes: nothing of it counts as done
+  }
+  sum.already_done += stored;
   return missing;
 }
 
