@@ -27,6 +27,20 @@ endif()
 
 # The Boost.Geometry oracle needs BOOST_GEOMETRY_NO_ROBUSTNESS, which changes Boost's inline templates: it gets
 # its own executable so that the macro cannot mix with other translation units (an ODR violation).
+# The MPI executor stops the whole run when a task throws on a worker rank (component polygrain::mpi only).
+if(TARGET polygrain::mpi AND MPIEXEC_EXECUTABLE)
+  add_executable(polygrain_mpi_failure campaign/mpi_failure.cpp)
+  target_link_libraries(polygrain_mpi_failure PRIVATE polygrain::mpi)
+  polygrain_set_warnings(polygrain_mpi_failure)
+  add_test(NAME campaign.mpi_failure
+           COMMAND ${MPIEXEC_EXECUTABLE} -n 2 $<TARGET_FILE:polygrain_mpi_failure>
+                   ${CMAKE_CURRENT_BINARY_DIR}/mpi-failure-store)
+  set_tests_properties(campaign.mpi_failure PROPERTIES
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1"
+    PASS_REGULAR_EXPRESSION "rank 1, prepare bad: the recorder of this test refuses 'bad'.*stopping every rank"
+    TIMEOUT 120)
+endif()
+
 add_subdirectory(unit/geometry/oracle)
 
 # Packaging: install into a stage folder, then build and run a consumer that finds it with find_package,
