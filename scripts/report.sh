@@ -52,8 +52,11 @@ trap 'rm -f "$body"' EXIT
     if [[ -f "$root/$n/comparisons.tsv" ]]; then
       echo "| id | class | quantity | ours | paper | tolerance | verdict | basis |"
       echo "|---|---|---|---|---|---|---|---|"
-      while IFS=$'\t' read -r id cls q ours paper tol verdict basis; do
+      # lo and hi (the band as numbers) serve scripts/ensemble.sh; the table shows the band as the paper's text.
+      while IFS=$'\t' read -r id cls q ours paper tol verdict _lo _hi basis; do
         [[ "$id" == id ]] && continue
+        # A single run's number has 17 digits in the TSV (for ensemble.sh) and 4 here; an ensemble's is text.
+        [[ "$ours" =~ ^[-+]?[0-9.]+([eE][-+]?[0-9]+)?$ ]] && ours="$(printf '%.4g' "$ours")"
         case "$verdict" in MATCH | MISS | "NOT REACHED") ;; *) echo "report.sh: $n: row '$id': unknown verdict '$verdict'" >&2; malformed=$((malformed + 1)) ;; esac
         [[ -n "$id" ]] || { echo "report.sh: $n: a row without an id ('$q')" >&2; malformed=$((malformed + 1)); }
         shown="**$verdict**"
@@ -92,6 +95,15 @@ trap 'rm -f "$body"' EXIT
   done
 } >"$body"
 
+# An ensemble's merged tree (scripts/ensemble.sh) says how many seeds it holds in each summary.json.
+ensemble_seeds=0
+for n in "${names[@]}"; do
+  if [[ -f "$root/$n/summary.json" ]]; then
+    s="$(sed -n 's/.*"ensemble": {"seeds": \([0-9]*\).*/\1/p' "$root/$n/summary.json" | head -n 1)"
+    [[ -n "$s" ]] && ensemble_seeds="$s"
+  fi
+done
+
 counted=$((match + miss + unreached))
 not_counted=$((listed[derived] + listed[diagnostic] + listed["project rule"] + listed[alternative]))
 totals="$counted measured numbers of the paper, each counted once: **$match MATCH, $miss MISS, $unreached NOT REACHED**"
@@ -106,6 +118,12 @@ totals+=" $repeats repeats of a measured row in a second figure."
     "with the tolerance band of docs/model.md §3; MISS and NOT REACHED are reported, not hidden (docs/reproduction.md" \
     "discusses each, and explains the classes)."
   echo
+  if ((ensemble_seeds > 0)); then
+    echo "An ensemble of $ensemble_seeds seeds (scripts/ensemble.sh): each number is the mean ± SD over the seeds," \
+      "its verdict is taken on the mean with its standard error (docs/reproduction.md, \"Ensembles\"), and the" \
+      "figures are the first seed's."
+    echo
+  fi
   echo "$totals"
   echo
   cat "$body"

@@ -14,6 +14,9 @@
 #   --resume            skip examples whose summary.json and figure exist from an earlier run
 #   --examples-dir DIR  use the example executables in DIR instead of building (the ctest smoke test)
 #   --out-root DIR      write into DIR instead of out/
+#   --seeds N           an ensemble: the whole run on seeds 1..N, each into <out-root>/seeds/seed<k>/ (with its own
+#                       report.md), merged by scripts/ensemble.sh into <out-root>/ (mean ± SD per number, the
+#                       verdict on the mean; docs/reproduction.md, "Ensembles"), and reported there
 # --threads defaults to the number of cores. POLYGRAIN_NATIVE=ON in the environment builds the examples with
 # -march=native (docs/performance.md).
 set -euo pipefail
@@ -25,9 +28,15 @@ exe_dir=""
 root=out
 args=()
 threads_given=0
+seeds=0
+seed_given=0
 while (($# > 0)); do
   case "$1" in
     --resume) resume=1 ;;
+    --seeds)
+      [[ "${2:-}" =~ ^[0-9]+$ && "$2" -ge 2 ]] || polygrain_die "--seeds expects a number of seeds of at least 2, got '${2:-}'"
+      seeds="$2"; shift ;;
+    --seed) seed_given=1; args+=("$1" "${2:-}"); shift ;;
     --examples-dir) exe_dir="$2"; shift ;;
     --out-root) root="$2"; shift ;;
     --out|--out=*) polygrain_die "--out is set per example (<out-root>/<name>); use --out-root" ;;
@@ -37,6 +46,7 @@ while (($# > 0)); do
   shift
 done
 ((threads_given)) || args+=(--threads "$(nproc 2>/dev/null || echo 1)")
+((seeds > 0 && seed_given)) && polygrain_die "--seeds N runs seeds 1..N; it cannot be combined with --seed"
 
 # build_examples_against_stage: install polygrain (header-only: configuring is all its build does) into the stage
 # prefix, then configure and build examples/ against it. Incremental: cmake --install copies only the headers that
@@ -78,54 +88,76 @@ for src in examples/fig*.cpp examples/table*.cpp examples/biaxial_calibration.cp
 done
 shopt -u nullglob
 
-mkdir -p "$root"
+# run_examples <root> <example args...>: every example into <root>/<name>/, its figure, then <root>/report.md.
+# Appends the examples that failed to the global `failed`.
+run_examples() {
+  local root="$1"
+  shift
+  local run_args=("$@") k=0 name exe outdir t0 rc script
+  local started=$SECONDS failed_here=()
+  mkdir -p "$root"
+  for name in "${names[@]}"; do
+    k=$((k + 1))
+    exe="$exe_dir/$name"
+    outdir="$root/$name"
+    if [[ ! -x "$exe" ]]; then
+      polygrain_log "error: $name: no executable $exe after the build"
+      failed_here+=("$name")
+      continue
+    fi
+    if ((resume)) && [[ -f "$outdir/summary.json" && -f "$outdir/$name.png" ]]; then
+      polygrain_log "[$k/${#names[@]}] $name: kept from an earlier run (--resume)"
+      continue
+    fi
+    polygrain_log "[$k/${#names[@]}] running $name ${run_args[*]} (into $outdir; $((SECONDS - started)) s so far)"
+    t0=$SECONDS
+    # What the report shows must come from this run, not from an earlier one (the campaign store stays).
+    rm -f "$outdir/$name.png" "$outdir/summary.json" "$outdir/comparisons.tsv"
+    # The defaults come first, so that the caller's --fidelity wins (the last occurrence of an option counts).
+    rc=0
+    "$exe" --fidelity quick --out "$outdir" "${run_args[@]}" </dev/null || rc=$?
+    if ((rc != 0)); then
+      polygrain_log "error: $name failed (exit code $rc); its partial output is in $outdir"
+      failed_here+=("$name")
+      continue
+    fi
+    script="examples/figures/$name.gp"
+    if [[ -f "$script" ]]; then
+      if ! gnuplot -e "outdir='$outdir'" "$script" </dev/null; then
+        polygrain_log "error: $name: gnuplot $script failed"
+        failed_here+=("$name")
+        continue
+      fi
+      if [[ ! -f "$outdir/$name.png" ]]; then
+        polygrain_log "error: $name: gnuplot $script wrote no $outdir/$name.png"
+        failed_here+=("$name")
+        continue
+      fi
+    fi
+    polygrain_log "$name done in $((SECONDS - t0)) s"
+  done
+  bash scripts/report.sh "$root" "${run_args[*]}" "${failed_here[@]}" || failed_here+=("report of $root")
+  failed+=("${failed_here[@]}")
+}
+
 start=$SECONDS
 failed=()
-k=0
-for name in "${names[@]}"; do
-  k=$((k + 1))
-  exe="$exe_dir/$name"
-  outdir="$root/$name"
-  if [[ ! -x "$exe" ]]; then
-    polygrain_log "error: $name: no executable $exe after the build"
-    failed+=("$name")
-    continue
+if ((seeds == 0)); then
+  run_examples "$root" "${args[@]}"
+else
+  seed_roots=()
+  for ((s = 1; s <= seeds; ++s)); do
+    polygrain_log "seed $s of $seeds: into $root/seeds/seed$s ($((SECONDS - start)) s so far)"
+    run_examples "$root/seeds/seed$s" "${args[@]}" --seed "$s"
+    seed_roots+=("$root/seeds/seed$s")
+  done
+  if ((${#failed[@]} == 0)); then
+    bash scripts/ensemble.sh "$root" "${seed_roots[@]}" || polygrain_die "the seeds could not be merged"
+    bash scripts/report.sh "$root" "--seeds $seeds ${args[*]}" || polygrain_die "the ensemble report failed"
   fi
-  if ((resume)) && [[ -f "$outdir/summary.json" && -f "$outdir/$name.png" ]]; then
-    polygrain_log "[$k/${#names[@]}] $name: kept from an earlier run (--resume)"
-    continue
-  fi
-  polygrain_log "[$k/${#names[@]}] running $name ${args[*]} (into $outdir; $((SECONDS - start)) s so far)"
-  t0=$SECONDS
-  # What the report shows must come from this run, not from an earlier one (the campaign store stays).
-  rm -f "$outdir/$name.png" "$outdir/summary.json" "$outdir/comparisons.tsv"
-  # The defaults come first, so that the caller's --fidelity wins (the last occurrence of an option counts).
-  rc=0
-  "$exe" --fidelity quick --out "$outdir" "${args[@]}" </dev/null || rc=$?
-  if ((rc != 0)); then
-    polygrain_log "error: $name failed (exit code $rc); its partial output is in $outdir"
-    failed+=("$name")
-    continue
-  fi
-  script="examples/figures/$name.gp"
-  if [[ -f "$script" ]]; then
-    if ! gnuplot -e "outdir='$outdir'" "$script" </dev/null; then
-      polygrain_log "error: $name: gnuplot $script failed"
-      failed+=("$name")
-      continue
-    fi
-    if [[ ! -f "$outdir/$name.png" ]]; then
-      polygrain_log "error: $name: gnuplot $script wrote no $outdir/$name.png"
-      failed+=("$name")
-      continue
-    fi
-  fi
-  polygrain_log "$name done in $((SECONDS - t0)) s"
-done
-
-bash scripts/report.sh "$root" "${args[*]}" "${failed[@]}"
+fi
 
 if ((${#failed[@]} > 0)); then
-  polygrain_die "${#failed[@]} of ${#names[@]} examples failed: ${failed[*]} (see $root/report.md)"
+  polygrain_die "${#failed[@]} of ${#names[@]} examples failed: ${failed[*]} (see the report.md of each run)"
 fi
 polygrain_log "OK: ${#names[@]} examples in $((SECONDS - start)) s; see $root/report.md"

@@ -59,4 +59,7 @@ find_program(POLYGRAIN_TEST_BASH bash)
 if(POLYGRAIN_TEST_BASH)
   add_test(NAME reproduction.report_counting
            COMMAND ${POLYGRAIN_TEST_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/report/check_report_counting.sh)
+  # scripts/ensemble.sh: an ensemble's verdict on the mean over the seeds, never on the best seed (fixture seeds).
+  add_test(NAME reproduction.ensemble
+           COMMAND ${POLYGRAIN_TEST_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/report/check_ensemble.sh)
 endif()

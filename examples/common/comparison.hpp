@@ -31,11 +31,16 @@ enum class row_class {
 
 inline char const* to_string(row_class c) {
   switch (c) {
-    case row_class::measured: return "measured";
-    case row_class::derived: return "derived";
-    case row_class::diagnostic: return "diagnostic";
-    case row_class::project_rule: return "project rule";
-    case row_class::alternative: return "alternative";
+    case row_class::measured:
+      return "measured";
+    case row_class::derived:
+      return "derived";
+    case row_class::diagnostic:
+      return "diagnostic";
+    case row_class::project_rule:
+      return "project rule";
+    case row_class::alternative:
+      return "alternative";
   }
   return "?";
 }
@@ -48,9 +53,12 @@ enum class verdict {
 
 inline char const* to_string(verdict v) {
   switch (v) {
-    case verdict::match: return "MATCH";
-    case verdict::miss: return "MISS";
-    case verdict::not_reached: return "NOT REACHED";
+    case verdict::match:
+      return "MATCH";
+    case verdict::miss:
+      return "MISS";
+    case verdict::not_reached:
+      return "NOT REACHED";
   }
   return "?";
 }
@@ -63,6 +71,10 @@ struct comparison {
   std::string tolerance;  ///< the acceptance band (docs/model.md §3), e.g. "±8" or "27 to 43"
   verdict result = verdict::miss;
   row_class kind = row_class::measured;
+  /// The band as numbers, lo <= ours <= hi (within, between); NaN for a qualitative row (holds), whose rule is
+  /// only text. scripts/ensemble.sh takes an ensemble's verdict on the mean against this band.
+  double lo = std::numeric_limits<double>::quiet_NaN();
+  double hi = std::numeric_limits<double>::quiet_NaN();
   std::string basis;  ///< derived: the ids it is a function of; alternative: the id it stands beside and why; ...
 
   bool match() const { return result == verdict::match; }
@@ -72,6 +84,8 @@ struct comparison {
                            std::string paper_text = "") {
     auto c = make(std::move(id), std::move(quantity), ours, paper_text.empty() ? number(paper) : paper_text,
                   "±" + number(tol));
+    c.lo = paper - tol;
+    c.hi = paper + tol;
     c.result = std::isfinite(ours) && std::abs(ours - paper) <= tol ? verdict::match : verdict::miss;
     return c;
   }
@@ -79,6 +93,8 @@ struct comparison {
   static comparison between(std::string id, std::string quantity, double ours, double lo, double hi,
                             std::string paper_text) {
     auto c = make(std::move(id), std::move(quantity), ours, std::move(paper_text), number(lo) + " to " + number(hi));
+    c.lo = lo;
+    c.hi = hi;
     c.result = std::isfinite(ours) && ours >= lo && ours <= hi ? verdict::match : verdict::miss;
     return c;
   }
@@ -122,12 +138,19 @@ struct comparison {
     std::snprintf(b, sizeof b, "%.4g", v);
     return b;
   }
+  /// Enough digits to read the same double back (nan, inf and -inf as printf spells them).
+  static std::string exact(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.17g", v);
+    return b;
+  }
 };
 
-/// Writes "comparisons": [ {id, class, quantity, ours, paper, tolerance, verdict, basis}, ... ] into an open JSON
-/// object, and the same rows as out_dir/comparisons.tsv (tab-separated: quantities contain commas), which
-/// scripts/report.sh collects into out/report.md without a JSON parser. Throws on a row without an id or with a
-/// tab or newline in a field (it would corrupt the TSV).
+/// Writes "comparisons": [ {id, class, quantity, ours, paper, tolerance, verdict, lo, hi, basis}, ... ] into an open
+/// JSON object, and the same rows as out_dir/comparisons.tsv (tab-separated: quantities contain commas), which
+/// scripts/report.sh collects into out/report.md without a JSON parser. `ours` is written with 17 significant
+/// digits in the TSV, so that scripts/ensemble.sh averages the numbers themselves, not their rounding. Throws on a row
+/// without an id or with a tab or newline in a field (it would corrupt the TSV).
 inline void write_comparisons(polygrain::io::json_writer& j, std::vector<comparison> const& list,
                               std::filesystem::path const& out_dir) {
   for (auto const& c : list) {
@@ -137,11 +160,13 @@ inline void write_comparisons(polygrain::io::json_writer& j, std::vector<compari
         throw polygrain::invalid_argument("write_comparisons: tab or newline in row '" + c.id + "': '" + *f + "'");
   }
   std::ofstream tsv(out_dir / "comparisons.tsv");
-  if (!tsv) throw polygrain::io_error("write_comparisons: cannot write '" + (out_dir / "comparisons.tsv").string() + "'");
-  tsv << "id\tclass\tquantity\tours\tpaper\ttolerance\tverdict\tbasis\n";
+  if (!tsv)
+    throw polygrain::io_error("write_comparisons: cannot write '" + (out_dir / "comparisons.tsv").string() + "'");
+  tsv << "id\tclass\tquantity\tours\tpaper\ttolerance\tverdict\tlo\thi\tbasis\n";
   for (auto const& c : list)
-    tsv << c.id << '\t' << to_string(c.kind) << '\t' << c.quantity << '\t' << comparison::number(c.ours) << '\t'
-        << c.paper << '\t' << c.tolerance << '\t' << to_string(c.result) << '\t' << c.basis << '\n';
+    tsv << c.id << '\t' << to_string(c.kind) << '\t' << c.quantity << '\t' << comparison::exact(c.ours) << '\t'
+        << c.paper << '\t' << c.tolerance << '\t' << to_string(c.result) << '\t' << comparison::exact(c.lo) << '\t'
+        << comparison::exact(c.hi) << '\t' << c.basis << '\n';
   j.key("comparisons").begin_array();
   for (auto const& c : list)
     j.begin_object()
@@ -152,6 +177,8 @@ inline void write_comparisons(polygrain::io::json_writer& j, std::vector<compari
         .member("paper", c.paper)
         .member("tolerance", c.tolerance)
         .member("verdict", to_string(c.result))
+        .member("lo", c.lo)
+        .member("hi", c.hi)
         .member("basis", c.basis)
         .end_object();
   j.end_array();

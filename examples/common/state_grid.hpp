@@ -18,11 +18,11 @@
 
 #include "common/example_cli.hpp"
 #include "common/lab_presets.hpp"
+#include "polygrain/analysis/boundary_stress.hpp"
 #include "polygrain/campaign/campaign.hpp"
 #include "polygrain/campaign/campaign_results.hpp"
 #include "polygrain/campaign/campaign_store.hpp"
 #include "polygrain/campaign/run_campaign.hpp"
-#include "polygrain/analysis/boundary_stress.hpp"
 #include "polygrain/core/error.hpp"
 #include "polygrain/engine/contact_record.hpp"
 #include "polygrain/io/csv_writer.hpp"
@@ -48,14 +48,14 @@ struct grid_point {
 /// What the figures need of a state.
 struct grid_state {
   grid_point point;
-  bool relaxed = false;                 ///< the final relaxation of the preparation converged: an equilibrium
-  bool all_relaxed = false;             ///< ... and so did the intermediate ones (after the isotropic phase)
+  bool relaxed = false;      ///< the final relaxation of the preparation converged: an equilibrium
+  bool all_relaxed = false;  ///< ... and so did the intermediate ones (after the isotropic phase)
   double preparation_time_ts = 0;
   std::size_t topology_changes = 0;
   double sigma11 = 0, sigma22 = 0, sigma12 = 0;  ///< boundary stress of the reference, Pa
   std::vector<polygrain::engine::contact_record<double>> contacts;
-  std::vector<bool> on_contour;         ///< per polygon: owns a segment of the external contour
-  std::vector<double> x, y;             ///< polygon centroids (Fig. 4)
+  std::vector<bool> on_contour;  ///< per polygon: owns a segment of the external contour
+  std::vector<double> x, y;      ///< polygon centroids (Fig. 4)
   std::vector<polygrain::protocol::probe_result<double>> probes;  ///< Bardet, in direction order
 };
 
@@ -65,7 +65,7 @@ struct grid_state {
 inline std::vector<grid_point> grid_points(lab_preset const& preset) {
   std::vector<grid_point> g;
   for (double qp : preset.q_over_p) g.push_back({preset.pressure, qp, true});
-  std::vector<double> other = preset.fidelity == "paper" ? preset.q_over_p
+  std::vector<double> other = preset.fidelity == "paper"   ? preset.q_over_p
                               : preset.fidelity == "smoke" ? std::vector<double>{0.0}
                                                            : std::vector<double>{0.0, 0.2, 0.4, 0.6};
   for (double p : {preset.pressure / 2, preset.pressure * 2})
@@ -104,8 +104,8 @@ void record_state(polygrain::campaign::campaign_state<double> const& st, Sim con
     polygrain::io::csv_writer s((dir / "state.csv").string(),
                                 {"p", "q_over_p", "relaxed", "preparation_time_ts", "topology_changes", "sigma11",
                                  "sigma22", "sigma12", "all_relaxed"});
-    s.row(st.p, st.q / st.p, int(rep.relaxation.converged), rep.time, rep.topology_changes, sigma(0, 0),
-          sigma(1, 1), sigma(0, 1), int(rep.all_relaxed));
+    s.row(st.p, st.q / st.p, int(rep.relaxation.converged), rep.time, rep.topology_changes, sigma(0, 0), sigma(1, 1),
+          sigma(0, 1), int(rep.all_relaxed));
     polygrain::io::csv_writer b((dir / "bodies.csv").string(), {"i", "x", "y", "on_contour"});
     for (std::size_t i = 0; i < sim.size(); ++i)
       b.row(i, sim.bodies().x[i].x(), sim.bodies().x[i].y(), int(sim.boundary().on_contour()[i]));
@@ -131,7 +131,8 @@ inline grid_state load_state(polygrain::campaign::campaign_results<double>::stat
   if (rows.size() != 1 || rows[0].size() != 9)
     throw polygrain::io_error("state grid: '" + (dir / "state.csv").string() +
                               "' is not a state written by this version (expected one row of 9 numbers); delete the "
-                              "folder " + dir.parent_path().string() + " to recompute the grid");
+                              "folder " +
+                              dir.parent_path().string() + " to recompute the grid");
   auto const& st = rows[0];
   s.relaxed = st.at(2) != 0;
   s.preparation_time_ts = st.at(3);
@@ -175,6 +176,12 @@ inline std::filesystem::path grid_cache(example_options const& opt) {
   return opt.out.parent_path() / ("campaign-" + opt.fidelity + "-seed" + std::to_string(opt.seed));
 }
 
+/// Where seed k of an ensemble writes what a single run writes to `out`: <out>/../seeds/seed<k>/<out's name>, the
+/// layout of `scripts/reproduce.sh --seeds N` (and so of `campaign_runner --seeds N`, which fills its stores).
+inline std::filesystem::path ensemble_member_out(std::filesystem::path const& out, unsigned long long k) {
+  return out.parent_path() / "seeds" / ("seed" + std::to_string(k)) / out.filename();
+}
+
 using grid_campaign = polygrain::campaign::campaign<polygrain::protocol::lab_simulation<double>>;
 
 /// The preset's grid as a campaign: one state per point (probed points get Bardet probes in the preset's
@@ -197,9 +204,9 @@ inline grid_campaign make_grid_campaign(lab_preset const& preset, std::vector<gr
   }
   auto const sample = std::make_shared<polygrain::geometry::sample<double> const>(preset.sample());
   auto const prm = preset.protocol;
-  return grid_campaign(identity.str(), std::move(states), prm,
-                       [sample, prm] { return protocol::make_lab_simulation(*sample, prm); },
-                       detail::record_state<protocol::lab_simulation<double>>);
+  return grid_campaign(
+      identity.str(), std::move(states), prm, [sample, prm] { return protocol::make_lab_simulation(*sample, prm); },
+      detail::record_state<protocol::lab_simulation<double>>);
 }
 
 /// Every state of `points`: run (on opt.threads threads) whatever the store lacks, then read back.

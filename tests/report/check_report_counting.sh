@@ -9,8 +9,8 @@ work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 fail() { echo "check_report_counting: $*" >&2; exit 1; }
 
-row() { printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$@"; }
-header() { row id class quantity ours paper tolerance verdict basis; }
+row() { printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$@"; }
+header() { row id class quantity ours paper tolerance verdict lo hi basis; }
 example() {  # example <root> <name>: a summary.json and comparisons.tsv from stdin
   mkdir -p "$1/$2"
   echo '{"example": "'"$2"'"}' >"$1/$2/summary.json"
@@ -20,16 +20,16 @@ example() {  # example <root> <name>: a summary.json and comparisons.tsv from st
 # 1. A consistent tree: N0 shown twice (counted once), one NOT REACHED, one MISS, rows of every other class.
 good="$work/good"
 { header
-  row fabric.N0 measured "N0" 5.95 6.0 "5.9 to 6.1" MATCH ""
-  row a.limit measured "limit | with a bar" 0.28 0.4 "0.3 to 0.5" MISS ""
-  row a.rule "project rule" "a1 within 2 SE" 0.1 "a1 = 0" "< 2" MATCH "ours"
-  row a.derived derived "from the limit" 0.1 "x" "y" MISS "a.limit"
+  row fabric.N0 measured "N0" 5.95 6.0 "5.9 to 6.1" MATCH nan nan ""
+  row a.limit measured "limit | with a bar" 0.28 0.4 "0.3 to 0.5" MISS nan nan ""
+  row a.rule "project rule" "a1 within 2 SE" 0.1 "a1 = 0" "< 2" MATCH nan nan "ours"
+  row a.derived derived "from the limit" 0.1 "x" "y" MISS nan nan "a.limit"
 } | example "$good" fig_a
 { header
-  row fabric.N0 measured "N0 again" 5.95 6.0 "5.9 to 6.1" MATCH ""
-  row b.high measured "at 0.7" nan "> 0" "> 0" "NOT REACHED" "did not relax"
-  row b.diag diagnostic "RMS" 0.1 "small" "< 0.15" MATCH "residual"
-  row b.alt alternative "other fit" 2.0 "80" "40 to 160" MISS "beside x"
+  row fabric.N0 measured "N0 again" 5.95 6.0 "5.9 to 6.1" MATCH nan nan ""
+  row b.high measured "at 0.7" nan "> 0" "> 0" "NOT REACHED" nan nan "did not relax"
+  row b.diag diagnostic "RMS" 0.1 "small" "< 0.15" MATCH nan nan "residual"
+  row b.alt alternative "other fit" 2.0 "80" "40 to 160" MISS nan nan "beside x"
 } | example "$good" fig_b
 bash "$repo/scripts/report.sh" "$good" "fixture" >/dev/null 2>"$work/good.err" || { cat "$work/good.err" >&2; fail "report.sh failed on a consistent tree"; }
 grep -q '"measured": {"match": 1, "miss": 1, "not_reached": 1}' "$good/summary.json" ||
@@ -43,20 +43,20 @@ grep -q '3 measured numbers of the paper, each counted once: \*\*1 MATCH, 1 MISS
 
 # 2. One id with two verdicts must fail.
 bad="$work/two_verdicts"
-{ header; row x.n measured "n" 1 1 "±0" MATCH ""; } | example "$bad" fig_a
-{ header; row x.n measured "n" 2 1 "±0" MISS ""; } | example "$bad" fig_b
+{ header; row x.n measured "n" 1 1 "±0" MATCH nan nan ""; } | example "$bad" fig_a
+{ header; row x.n measured "n" 2 1 "±0" MISS nan nan ""; } | example "$bad" fig_b
 if bash "$repo/scripts/report.sh" "$bad" "fixture" >/dev/null 2>"$work/bad.err"; then fail "two verdicts for one id passed"; fi
 grep -q "id 'x.n' is MATCH in fig_a but MISS in fig_b" "$work/bad.err" || fail "no message naming the id: $(cat "$work/bad.err")"
 
 # 3. An unknown class must fail.
 bad="$work/unknown_class"
-{ header; row x.n headline "n" 1 1 "±0" MATCH ""; } | example "$bad" fig_a
+{ header; row x.n headline "n" 1 1 "±0" MATCH nan nan ""; } | example "$bad" fig_a
 if bash "$repo/scripts/report.sh" "$bad" "fixture" >/dev/null 2>"$work/bad.err"; then fail "an unknown class passed"; fi
 grep -q "unknown class 'headline'" "$work/bad.err" || fail "no message naming the class: $(cat "$work/bad.err")"
 
 # 4. A NaN that is not NOT REACHED fails, unless allowed (smoke); a NaN under NOT REACHED never fails.
 bad="$work/nan"
-{ header; row x.n measured "n" nan 1 "±0" MISS ""; } | example "$bad" fig_a
+{ header; row x.n measured "n" nan 1 "±0" MISS nan nan ""; } | example "$bad" fig_a
 if bash "$repo/scripts/report.sh" "$bad" "fixture" >/dev/null 2>&1; then fail "a NaN compared number passed"; fi
 POLYGRAIN_REPORT_ALLOW_NONFINITE=1 bash "$repo/scripts/report.sh" "$bad" "fixture" >/dev/null 2>&1 ||
   fail "POLYGRAIN_REPORT_ALLOW_NONFINITE=1 did not allow the NaN"
