@@ -4,7 +4,8 @@
 // state (Bardet) for E, ν, α, φ, ψ, h, and reports how much each changes against 2·α4 and the cheapest α4 under 5 %.
 // Writes rate_check.csv, rate_changes.csv, rate_curves.csv, rate_probes.csv and summary.json into --out.
 // Extra options (before the common ones are parsed): --qp X (q/p of the state, default 0.25) and
-// --alpha4 a,b,c (increasing loading times; default by fidelity).
+// --alpha4 a,b,c (increasing loading times; default by fidelity), --directions N (probe directions, default the
+// preset's: a cheaper ladder at 20×20 with --fidelity paper --directions 12).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -75,7 +76,9 @@ struct run_result {
 double cpu_seconds() { return double(std::clock()) / CLOCKS_PER_SEC; }
 
 [[noreturn]] void bad_option(char const* program, std::string const& what) {
-  std::fprintf(stderr, "%s: %s\nextra options: --qp X (0 <= X < 1, default 0.25), --alpha4 a,b,... (increasing, > 0)\n",
+  std::fprintf(stderr,
+               "%s: %s\nextra options: --qp X (0 <= X < 1, default 0.25), --alpha4 a,b,... (increasing, > 0), "
+               "--directions N (1 to 360)\n",
                program, what.c_str());
   std::exit(2);
 }
@@ -275,14 +278,20 @@ std::string list_string(std::vector<double> const& v) {
 int main(int argc, char** argv) {
   // Pull out this example's own options; the rest goes to the common parser.
   double qp = 0.25;
+  std::size_t directions = 0;  // 0: the preset's
   std::vector<double> alpha4s;
   std::vector<char*> rest{argv[0]};
   for (int i = 1; i < argc; ++i) {
     std::string const arg = argv[i];
-    if (arg == "--qp" || arg == "--alpha4") {
+    if (arg == "--qp" || arg == "--alpha4" || arg == "--directions") {
       if (i + 1 >= argc) bad_option(argv[0], "option " + arg + " needs a value");
       std::string const v = argv[++i];
-      if (arg == "--qp") {
+      if (arg == "--directions") {
+        double const n = parse_double(argv[0], arg, v);
+        if (!(n >= 1 && n <= 360 && n == std::floor(n)))
+          bad_option(argv[0], "--directions expects a whole number from 1 to 360, got '" + v + "'");
+        directions = std::size_t(n);
+      } else if (arg == "--qp") {
         qp = parse_double(argv[0], arg, v);
         if (!(qp >= 0 && qp < 1)) bad_option(argv[0], "--qp expects 0 <= q/p < 1, got '" + v + "'");
       } else {
@@ -300,7 +309,8 @@ int main(int argc, char** argv) {
     }
   }
   auto const opt = examples::parse_options(int(rest.size()), rest.data(), "out/rate_check");
-  auto const preset = examples::make_lab_preset(opt);
+  auto preset = examples::make_lab_preset(opt);
+  if (directions > 0) preset.directions = directions;
   if (alpha4s.empty())
     alpha4s = opt.smoke() ? std::vector<double>{10, 20}
               : opt.paper() ? std::vector<double>{1250, 2500, 5000, 10000}

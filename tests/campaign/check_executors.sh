@@ -4,7 +4,8 @@
 #   check_executors.sh threads RUNNER WORKDIR          1 thread (the reference), 2 threads, slices 1/3 2/3 3/3
 #                                                      (and the two-phase form --prepare-only, then the probes), a run
 #                                                      killed by SIGTERM after 3 probes then resumed, a corrupt and a
-#                                                      foreign record rejected by name and recomputed
+#                                                      foreign record rejected by name and recomputed, and an
+#                                                      ensemble (--seeds 2) whose seed 1 is the reference
 #   check_executors.sh mpi RUNNER WORKDIR MPIEXEC      mpiexec -n 2 and -n 3 (oversubscribed) against 1 thread
 # Every store must equal the reference byte for byte (files moved aside as *.rejected* excluded).
 set -euo pipefail
@@ -91,3 +92,21 @@ done
 grep -q "2 probed" "$work/repair.log" || { cat "$work/repair.log"; echo "FAIL: the two rejected probes were not recomputed"; exit 1; }
 same killed
 echo "ok: a corrupt and a foreign record were rejected by name and recomputed to the same bytes"
+
+# An ensemble: --seeds 2 fills the stores that `reproduce.sh --seeds 2` reads, <out>/../seeds/seed<k>/; seed 1's is the
+# reference's bytes, seed 2's is another sample's. --seeds with --seed is refused.
+run ensemble --seeds 2 --threads 2
+member() { echo "$work/ensemble/seeds/seed$1/campaign-smoke-seed$1"; }
+if ! diff -r -x '*.rejected*' "$(store ref)" "$(member 1)" >"$work/ensemble.diff"; then
+  cat "$work/ensemble.diff"
+  echo "FAIL: seed 1 of --seeds 2 differs from the reference"
+  exit 1
+fi
+[[ -n "$(find "$(member 2)" -name 'probe-*.record' 2>/dev/null)" ]] || { echo "FAIL: --seeds 2 stored no probes of seed 2"; exit 1; }
+cmp -s "$(member 1)/p160_qp0.00/reference.ckpt" "$(member 2)/p160_qp0.00/reference.ckpt" &&
+  { echo "FAIL: seeds 1 and 2 prepared the same state"; exit 1; }
+rc=0
+"$runner" --fidelity smoke --out "$work/ensemble/x" --seeds 2 --seed 3 >"$work/seeds-seed.log" 2>&1 || rc=$?
+((rc == 2)) && grep -q "cannot be combined with --seed" "$work/seeds-seed.log" ||
+  { cat "$work/seeds-seed.log"; echo "FAIL: --seeds with --seed should be refused (exit 2), got $rc"; exit 1; }
+echo "ok: --seeds 2 wrote seed 1's reference bytes and a second sample's store; --seeds with --seed refused"
