@@ -6,16 +6,11 @@
 set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 work="$(mktemp -d)"
-trap "rm -rf $work" EXIT
+trap 'rm -rf "$work"' EXIT
 fail() { echo "check_ensemble: $*" >&2; exit 1; }
 
-row() { printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$@"; }
-header() { row id class quantity ours paper tolerance verdict lo hi basis; }
-example() {  # example <root> <name>: a summary.json and comparisons.tsv from stdin
-  mkdir -p "$1/$2"
-  echo '{"example": "'"$2"'"}' >"$1/$2/summary.json"
-  cat >"$1/$2/comparisons.tsv"
-}
+# shellcheck source=tests/report/fixture.sh
+source "$repo/tests/report/fixture.sh"
 # seed <k> <N0> <limit> <holds verdict> <state verdict>: one seed's tree
 seed() {
   local v4=0.9

@@ -9,13 +9,8 @@ work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 fail() { echo "check_report_counting: $*" >&2; exit 1; }
 
-row() { printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$@"; }
-header() { row id class quantity ours paper tolerance verdict lo hi basis; }
-example() {  # example <root> <name>: a summary.json and comparisons.tsv from stdin
-  mkdir -p "$1/$2"
-  echo '{"example": "'"$2"'"}' >"$1/$2/summary.json"
-  cat >"$1/$2/comparisons.tsv"
-}
+# shellcheck source=tests/report/fixture.sh
+source "$repo/tests/report/fixture.sh"
 
 # 1. A consistent tree: N0 shown twice (counted once), one NOT REACHED, one MISS, rows of every other class.
 good="$work/good"
