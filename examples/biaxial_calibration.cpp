@@ -119,7 +119,7 @@ bool within(double v, double lo, double hi) { return std::isfinite(v) && v >= lo
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run_example(int argc, char** argv) {
   auto const opt = examples::parse_options(argc, argv, "out/biaxial_calibration");
   auto const preset = examples::make_lab_preset(opt);
   auto const& prm = preset.protocol;
@@ -462,3 +462,6 @@ int main(int argc, char** argv) {
                seconds, cpu_seconds);
   return worked ? 0 : 1;
 }
+
+// An error (a bad option value aside, which exits with 2) ends the program with "biaxial_calibration: <what>" and exit code 1.
+int main(int argc, char** argv) { return examples::main_reporting_errors("biaxial_calibration", argc, argv, run_example); }

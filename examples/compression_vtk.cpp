@@ -60,7 +60,7 @@ struct contour_press {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run_example(int argc, char** argv) {
   auto const opt = examples::parse_options(argc, argv, "out/compression_vtk");
   int const n = opt.paper() ? 20 : 10;
   // Units: ℓ = 1, kn = 1, ρ = 1 (t_s = 1); the paper's dimensionless law (α1 = 0.1, α2 = 0.5, ζ = 0.33, μ = 0.25).
@@ -154,3 +154,6 @@ int main(int argc, char** argv) {
                vtk.count(), opt.out.string().c_str(), shrink, contacts, coordination);
   return files_ok && compressed && dense ? 0 : 1;
 }
+
+// An error (a bad option value aside, which exits with 2) ends the program with "compression_vtk: <what>" and exit code 1.
+int main(int argc, char** argv) { return examples::main_reporting_errors("compression_vtk", argc, argv, run_example); }

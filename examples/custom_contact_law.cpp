@@ -114,7 +114,7 @@ static_assert(contact::check_contact_law<user::hertz_mindlin_law<double>>());
 
 // ---------------------------------------------------------------------------------------------------------
 
-int main(int argc, char** argv) {
+static int run_example(int argc, char** argv) {
   auto const opt = examples::parse_options(argc, argv, "out/custom_contact_law");
   using law_type = user::hertz_mindlin_law<double>;
   // Units: ℓ = 1, ρ = 1 (mean polygon mass 1). k is chosen so that the tangent stiffness at the working depth
@@ -229,3 +229,6 @@ int main(int argc, char** argv) {
   js << '\n';
   return report.passed() && settled && balanced ? 0 : 1;
 }
+
+// An error (a bad option value aside, which exits with 2) ends the program with "custom_contact_law: <what>" and exit code 1.
+int main(int argc, char** argv) { return examples::main_reporting_errors("custom_contact_law", argc, argv, run_example); }

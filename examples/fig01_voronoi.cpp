@@ -113,7 +113,7 @@ std::pair<double, double> ensemble(std::vector<cell_stats> const& runs, F f) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run_example(int argc, char** argv) {
   auto const opt = examples::parse_options(argc, argv, "out/fig01_voronoi");
   int const n = opt.paper() ? 40 : 20;  // lattice of the statistics
   int const realizations = 40;
@@ -263,3 +263,6 @@ int main(int argc, char** argv) {
                pooled.mean_cos4(), pooled.interior_coordination(), all_match ? "all MATCH" : "some MISS");
   return 0;
 }
+
+// An error (a bad option value aside, which exits with 2) ends the program with "fig01_voronoi: <what>" and exit code 1.
+int main(int argc, char** argv) { return examples::main_reporting_errors("fig01_voronoi", argc, argv, run_example); }

@@ -33,7 +33,7 @@ struct step_record {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run_example(int argc, char** argv) {
   auto const opt = examples::parse_options(argc, argv, "out/fig02_contact_line");
   int const steps = opt.paper() ? 6000 : 600;  // steps of the down-and-up stroke
   double const kn = 160e6;                     // Pa (paper)
@@ -177,3 +177,6 @@ int main(int argc, char** argv) {
                min_tangent_dot);
   return (max_crossings >= 4 && continuous_c && continuous_f && no_flip) ? 0 : 1;
 }
+
+// An error (a bad option value aside, which exits with 2) ends the program with "fig02_contact_line: <what>" and exit code 1.
+int main(int argc, char** argv) { return examples::main_reporting_errors("fig02_contact_line", argc, argv, run_example); }

@@ -28,7 +28,7 @@
 namespace protocol = polygrain::protocol;
 namespace analysis = polygrain::analysis;
 
-int main(int argc, char** argv) {
+static int run_example(int argc, char** argv) {
   auto const opt = examples::parse_options(argc, argv, "out/fig03_envelopes");
   auto const preset = examples::make_lab_preset(opt);
   auto const& prm = preset.protocol;
@@ -165,3 +165,6 @@ int main(int argc, char** argv) {
                100 * worst_reversal);
   return finite ? 0 : 1;
 }
+
+// An error (a bad option value aside, which exits with 2) ends the program with "fig03_envelopes: <what>" and exit code 1.
+int main(int argc, char** argv) { return examples::main_reporting_errors("fig03_envelopes", argc, argv, run_example); }

@@ -115,7 +115,7 @@ void write_state(polygrain::io::json_writer& j, examples::grid_state const& s, f
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run_example(int argc, char** argv) {
   auto const opt = examples::parse_options(argc, argv, "out/fig04_branch_network");
   auto const preset = examples::make_lab_preset(opt);
   auto const grid = examples::load_or_run_grid(preset, examples::grid_points(preset), opt);
@@ -223,3 +223,6 @@ int main(int argc, char** argv) {
                fh.a1, fh.se_a1, fh.a2, note.empty() ? "" : "\nfig04: ", note.c_str());
   return finite ? 0 : 1;
 }
+
+// An error (a bad option value aside, which exits with 2) ends the program with "fig04_branch_network: <what>" and exit code 1.
+int main(int argc, char** argv) { return examples::main_reporting_errors("fig04_branch_network", argc, argv, run_example); }

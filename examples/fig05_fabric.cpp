@@ -59,7 +59,7 @@ double two_term_residual(examples::grid_state const& s, analysis::fabric<double>
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run_example(int argc, char** argv) {
   // 1. The grid; its states sorted by (p, q/p); N0 per pressure = N (interior polygons) of the q/p = 0 state there.
   examples::fabric_figure fig(argc, argv, "out/fig05_fabric");
   auto const& opt = fig.opt;
@@ -153,7 +153,7 @@ int main(int argc, char** argv) {
   // 4. Summary.
   bool finite = std::isfinite(N0_main);
   for (auto const& r : rows)
-    if (r.main && (!std::isfinite(r.a0) || !std::isfinite(r.a1) || !std::isfinite(r.a2) || !std::isfinite(r.N)))
+    if (r.main && r.state->failure.empty() && (!std::isfinite(r.a0) || !std::isfinite(r.a1) || !std::isfinite(r.a2) || !std::isfinite(r.N)))
       finite = false;
   std::ofstream js(opt.out / "summary.json");
   polygrain::io::json_writer j(js);
@@ -198,3 +198,6 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "fig05: N0 = %.3f (paper 6.0), isotropy limit q/p = %.3f (paper 0.4)\n", N0_main, our_limit);
   return finite ? 0 : 1;
 }
+
+// An error (a bad option value aside, which exits with 2) ends the program with "fig05_fabric: <what>" and exit code 1.
+int main(int argc, char** argv) { return examples::main_reporting_errors("fig05_fabric", argc, argv, run_example); }

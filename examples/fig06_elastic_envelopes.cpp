@@ -31,7 +31,7 @@ constexpr double pi = 3.14159265358979323846;
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run_example(int argc, char** argv) {
   auto const opt = examples::parse_options(argc, argv, "out/fig06_elastic_envelopes");
   auto const preset = examples::make_lab_preset(opt);
   auto const grid = examples::load_or_run_grid(preset, examples::grid_points(preset), opt);
@@ -158,3 +158,6 @@ int main(int argc, char** argv) {
   bool const finite = examples::relaxed_states_finite(states) && limit.states > 0 && std::isfinite(limit.interpolated);
   return finite ? 0 : 1;
 }
+
+// An error (a bad option value aside, which exits with 2) ends the program with "fig06_elastic_envelopes: <what>" and exit code 1.
+int main(int argc, char** argv) { return examples::main_reporting_errors("fig06_elastic_envelopes", argc, argv, run_example); }

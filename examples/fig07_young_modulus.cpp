@@ -9,7 +9,7 @@
 #include "common/elastic_states.hpp"
 #include "common/example_cli.hpp"
 
-int main(int argc, char** argv) {
+static int run_example(int argc, char** argv) {
   auto const opt = examples::parse_options(argc, argv, "out/fig07_young_modulus");
   auto const st = examples::run_stiffness_study(opt);
   auto const& t = st.taylor;
@@ -30,3 +30,6 @@ int main(int argc, char** argv) {
                       (!t.E_ok || (std::isfinite(f.E0) && std::isfinite(f.E1)));
   return finite ? 0 : 1;
 }
+
+// An error (a bad option value aside, which exits with 2) ends the program with "fig07_young_modulus: <what>" and exit code 1.
+int main(int argc, char** argv) { return examples::main_reporting_errors("fig07_young_modulus", argc, argv, run_example); }

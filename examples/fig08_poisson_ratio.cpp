@@ -10,7 +10,7 @@
 #include "common/elastic_states.hpp"
 #include "common/example_cli.hpp"
 
-int main(int argc, char** argv) {
+static int run_example(int argc, char** argv) {
   auto const opt = examples::parse_options(argc, argv, "out/fig08_poisson_ratio");
   auto const st = examples::run_stiffness_study(opt);
   auto const& t = st.taylor;
@@ -33,3 +33,6 @@ int main(int argc, char** argv) {
                       (!t.nu_ok || (std::isfinite(f.nu0) && std::isfinite(f.nu1) && std::isfinite(f.nu2)));
   return finite ? 0 : 1;
 }
+
+// An error (a bad option value aside, which exits with 2) ends the program with "fig08_poisson_ratio: <what>" and exit code 1.
+int main(int argc, char** argv) { return examples::main_reporting_errors("fig08_poisson_ratio", argc, argv, run_example); }

@@ -60,7 +60,7 @@ struct panel {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run_example(int argc, char** argv) {
   auto const opt = examples::parse_options(argc, argv, "out/fig12_force_distributions");
   auto const preset = examples::make_lab_preset(opt);
   auto const grid = examples::load_or_run_grid(preset, examples::grid_points(preset), opt);
@@ -92,6 +92,9 @@ int main(int argc, char** argv) {
       if (exact->relaxed) {
         pn.state = exact;
         pn.reached = true;
+      } else if (!exact->failure.empty()) {
+        pn.why_not = "q/p = " + examples::comparison::number(target) + ": its preparation failed (not reached): " +
+                     exact->failure;
       } else {
         pn.why_not = "q/p = " + examples::comparison::number(target) + " did not relax (not reached)";
       }
@@ -275,3 +278,6 @@ int main(int argc, char** argv) {
   if (!notes.empty()) std::fprintf(stderr, "fig12: %s\n", notes.c_str());
   return finite ? 0 : 1;
 }
+
+// An error (a bad option value aside, which exits with 2) ends the program with "fig12_force_distributions: <what>" and exit code 1.
+int main(int argc, char** argv) { return examples::main_reporting_errors("fig12_force_distributions", argc, argv, run_example); }

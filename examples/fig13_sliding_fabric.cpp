@@ -37,7 +37,7 @@ struct row : examples::fabric_row_base {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run_example(int argc, char** argv) {
   // 1. The grid; its states sorted by (p, q/p); N0 per pressure = N (interior polygons) of the q/p = 0 state there.
   examples::fabric_figure fig(argc, argv, "out/fig13_sliding_fabric");
   auto const& opt = fig.opt;
@@ -116,7 +116,8 @@ int main(int argc, char** argv) {
   double const N0_main = fig.N0_of(preset.pressure);
   bool finite = std::isfinite(N0_main);
   for (auto const& r : rows)
-    if (r.main && (!std::isfinite(r.c0) || !std::isfinite(r.c1) || !std::isfinite(r.c2) || !std::isfinite(r.ns)))
+    if (r.main && r.state->failure.empty() &&
+        (!std::isfinite(r.c0) || !std::isfinite(r.c1) || !std::isfinite(r.c2) || !std::isfinite(r.ns)))
       finite = false;
   std::ofstream js(opt.out / "summary.json");
   polygrain::io::json_writer j(js);
@@ -153,3 +154,6 @@ int main(int argc, char** argv) {
                max_c1_low, c0_slope);
   return finite ? 0 : 1;
 }
+
+// An error (a bad option value aside, which exits with 2) ends the program with "fig13_sliding_fabric: <what>" and exit code 1.
+int main(int argc, char** argv) { return examples::main_reporting_errors("fig13_sliding_fabric", argc, argv, run_example); }

@@ -46,7 +46,7 @@ double kinetic_energy(sim_t const& sim) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run_example(int argc, char** argv) {
   auto const opt = examples::parse_options(argc, argv, "out/fill_box");
   int const n = opt.paper() ? 20 : opt.smoke() ? 5 : 10;
   // The paper's law in reduced units: kn = 1, ζ = 0.33, μ = 0.25, α1 = 0.1 (γn = 10/t_s), α2 = 0.5 (γt = 2/t_s).
@@ -200,3 +200,6 @@ int main(int argc, char** argv) {
                packing, double(w.stress(wall_side::top)), sigma, floor_balance);
   return ok ? 0 : 1;
 }
+
+// An error (a bad option value aside, which exits with 2) ends the program with "fill_box: <what>" and exit code 1.
+int main(int argc, char** argv) { return examples::main_reporting_errors("fill_box", argc, argv, run_example); }

@@ -337,7 +337,7 @@ void write_outputs(examples::example_options const& opt, examples::lab_preset co
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run_example(int argc, char** argv) {
   auto const wall0 = std::chrono::steady_clock::now();
   std::vector<char*> rest;
   auto const x = parse_extra(argc, argv, rest);
@@ -460,3 +460,6 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "h0_checks: done in %.1f s wall; outputs in %s\n", wall, opt.out.string().c_str());
   return finite ? 0 : 1;
 }
+
+// An error (a bad option value aside, which exits with 2) ends the program with "h0_checks: <what>" and exit code 1.
+int main(int argc, char** argv) { return examples::main_reporting_errors("h0_checks", argc, argv, run_example); }

@@ -275,7 +275,7 @@ std::string list_string(std::vector<double> const& v) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run_example(int argc, char** argv) {
   // Pull out this example's own options; the rest goes to the common parser.
   double qp = 0.25;
   std::size_t directions = 0;  // 0: the preset's
@@ -600,3 +600,6 @@ int main(int argc, char** argv) {
                cheapest_stable, opt.out.string().c_str());
   return ok ? 0 : 1;
 }
+
+// An error (a bad option value aside, which exits with 2) ends the program with "rate_check: <what>" and exit code 1.
+int main(int argc, char** argv) { return examples::main_reporting_errors("rate_check", argc, argv, run_example); }

@@ -28,7 +28,7 @@ char const* const corrected_rows[8] = {"isotropic compression", "axial loading",
 char const* sign(double v) { return v > 0 ? ">0" : (v < 0 ? "<0" : "=0"); }
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run_example(int argc, char** argv) {
   auto const opt = examples::parse_options(argc, argv, "out/table1_loading_modes");
   double const magnitude = 1.0;  // kPa; the table is about signs, any |dσ| > 0 gives the same modes
   polygrain::io::csv_writer csv((opt.out / "table1_loading_modes.csv").string(),
@@ -76,3 +76,6 @@ int main(int argc, char** argv) {
   js << '\n';
   return swapped == 2 ? 0 : 1;  // exactly the two erratum rows differ
 }
+
+// An error (a bad option value aside, which exits with 2) ends the program with "table1_loading_modes: <what>" and exit code 1.
+int main(int argc, char** argv) { return examples::main_reporting_errors("table1_loading_modes", argc, argv, run_example); }

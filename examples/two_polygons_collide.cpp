@@ -80,7 +80,7 @@ double analytic_restitution(double zeta) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run_example(int argc, char** argv) {
   auto const opt = examples::parse_options(argc, argv, "out/two_polygons_collide");
   contact::paper_law_parameters<double> const p;  // the paper's kn, ρ, ℓ (t_s = √(ρℓ²/kn))
   double const m = p.rho * p.ell * p.ell;         // each square: ρℓ² (= the mean polygon's mass)
@@ -172,3 +172,6 @@ int main(int argc, char** argv) {
   js << '\n';
   return all ? 0 : 1;
 }
+
+// An error (a bad option value aside, which exits with 2) ends the program with "two_polygons_collide: <what>" and exit code 1.
+int main(int argc, char** argv) { return examples::main_reporting_errors("two_polygons_collide", argc, argv, run_example); }

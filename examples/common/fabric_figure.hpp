@@ -83,6 +83,11 @@ class fabric_figure {
       r.state = s;
       r.main = coordination_reference_set::same_pressure(s->point.p, preset.pressure);
       r.N0 = N0_of(s->point.p);
+      if (!s->failure.empty()) {  // no state at all: the row keeps NaN
+        notes.push_back(s->point.name() + " not reached, its preparation failed: " + s->failure);
+        out.push_back(r);
+        continue;
+      }
       if (!s->relaxed)
         notes.push_back(s->point.name() + " did not relax: flagged (relaxed = 0 in the CSV), used in no comparison");
       try {

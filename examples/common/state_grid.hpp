@@ -57,6 +57,10 @@ struct grid_state {
   std::vector<bool> on_contour;  ///< per polygon: owns a segment of the external contour
   std::vector<double> x, y;      ///< polygon centroids (Fig. 4)
   std::vector<polygrain::protocol::probe_result<double>> probes;  ///< Bardet, in direction order
+  /// Non-empty when the preparation stopped with a numerical_error (the sample broke, or its contour could not be
+  /// traced): then there is no state at all (no bodies, contacts or probes; the stress is NaN) and relaxed is false,
+  /// so that every figure treats it as a state not reached, with this reason.
+  std::string failure;
 };
 
 /// The states every figure of the preset draws on: p = preset.pressure at each q/p of the grid (probed); the other
@@ -123,10 +127,15 @@ void record_state(polygrain::campaign::campaign_state<double> const& st, Sim con
 
 inline grid_state load_state(polygrain::campaign::campaign_results<double>::state const& stored, grid_point const& pt) {
   auto const& dir = stored.folder;
-  if (!stored.failure.empty())
-    throw polygrain::numerical_error("state grid: the preparation of " + pt.name() + " failed: " + stored.failure);
   grid_state s;
   s.point = pt;
+  if (!stored.failure.empty()) {
+    s.failure = stored.failure;
+    s.sigma11 = s.sigma22 = s.sigma12 = std::numeric_limits<double>::quiet_NaN();
+    std::fprintf(stderr, "state grid: the preparation of %s failed, so it is not reached: %s\n", pt.name().c_str(),
+                 stored.failure.c_str());
+    return s;
+  }
   auto const rows = read_numbers(dir / "state.csv");
   if (rows.size() != 1 || rows[0].size() != 9)
     throw polygrain::io_error("state grid: '" + (dir / "state.csv").string() +

@@ -34,7 +34,7 @@ inline constexpr double contour_tolerance = 1e-9;
 inline constexpr double contour_round_off = 256;
 
 /// Membrane width of compute_external_contour(), relative to ℓ: two facing edges (opposite orientations, nearly
-/// parallel) whose ends all lie within contour_membrane_width·ℓ of each other's line count as one shared edge,
+/// parallel) of which one has both ends within contour_membrane_width·ℓ of the other's line count as one shared edge,
 /// covered on both sides, even where a gap has opened between them. Why: two neighbours of a zero-void packing
 /// that separate by a hair (from a relative rotation early in a compression) would otherwise open a crack in the
 /// union, and a line of such cracks splits the sample into islands, the largest of which was then loaded as if it
@@ -241,8 +241,16 @@ external_contour<S> compute_external_contour(VertexFn&& vertices, std::size_t co
           S const d0 = detail::edge_distance(p, q, lk, a), d1 = detail::edge_distance(p, q, lk, b);
           bool const opposite = u.dot(q - p) < 0;
           bool const parallel = std::abs(cross(u, point(q - p))) <= S(contour_membrane_parallel) * len * lk;
-          S const reach = opposite && parallel ? membrane : tol;
-          if (std::abs(d0) <= reach && std::abs(d1) <= reach) {
+          bool const facing = opposite && parallel;
+          S const reach = facing ? membrane : tol;
+          bool within = std::abs(d0) <= reach && std::abs(d1) <= reach;
+          if (facing && !within) {
+            // The same test seen from j's edge (the ends of p → q against i's edge line): a shared edge is one for
+            // both of its polygons, or the two would disagree about which side of the membrane is covered.
+            S const e0 = detail::edge_distance(a, b, len, p), e1 = detail::edge_distance(a, b, len, q);
+            within = std::abs(e0) <= membrane && std::abs(e1) <= membrane;
+          }
+          if (within) {
             // Collinear edges: opposite orientation = a shared edge, covered on both sides (no constraint), also
             // across a gap up to the membrane width; same orientation = duplicated boundary, kept once (by the
             // lower index).

@@ -269,6 +269,32 @@ TEST_CASE("external_contour: a shared edge of two touching squares is interior",
   CHECK(c.loop_count == 1);
 }
 
+TEST_CASE("external_contour: a facing edge within the membrane of its partner's line is a membrane for both",
+          "[contour][boundary]") {
+  // Square A below y = 0 and quadrilateral B above, B's bottom edge tilted across A's top edge: B's ends lie 0.9 w
+  // from A's line (w = the membrane width), A's ends 1.125 w from B's line. Tested from B alone, the pair is a
+  // membrane (B's bottom hidden); tested from A alone it is not, and A's top edge is exposed where the lines gape
+  // (0.5 < x < 0.9) while nothing continues it: the chain broke and the contour threw "no closed loop". So it did
+  // for seed 4 of the quick preset at 80 kPa (docs/model.md §1.5). The pair is a membrane for both now.
+  double const ell = std::sqrt((1.0 + 0.8) / 2);  // ℓ = sqrt(mean area): A is 1, B is 0.8 (its tilt cancels)
+  double const w = 0.9 * polygrain::boundary::contour_membrane_width * ell;
+  poly_list const polys{{pt(0, -1), pt(1, -1), pt(1, 0), pt(0, 0)},
+                        {pt(0.1, -w), pt(0.9, w), pt(0.9, 1), pt(0.1, 1)}};
+  external_contour<double> c;
+  REQUIRE_NOTHROW(c = contour_of(polys, {{0, 1}}));
+  CHECK(c.loop_count == 1);
+  CHECK(c.open_chains == 0);
+  // The union: A and B (1 + 0.8), to the slivers between the two lines (~0.4 w each) and the bridged gap at x = 0.9
+  // (contour_bridge_tolerance: ~gap/perimeter).
+  CHECK(c.area == Approx(1.8).epsilon(1e-5));
+  // Both orders of the bodies close the contour: the decision does not depend on which edge is tested first.
+  poly_list const swapped{polys[1], polys[0]};
+  external_contour<double> d;
+  REQUIRE_NOTHROW(d = contour_of(swapped, {{0, 1}}));
+  CHECK(d.loop_count == 1);
+  CHECK(d.area == Approx(1.8).epsilon(1e-5));
+}
+
 TEST_CASE("compute_external_contour: tolerances relative to ℓ, never below the round-off of the coordinates",
           "[boundary]") {
   using polygrain::boundary::contour_tolerances;
