@@ -8,13 +8,14 @@
 #   - a row with a numeric band (lo, hi): MATCH iff lo <= mean <= hi; the basis says whether the band holds the
 #     whole of mean ± 2 SE, or an edge lies within 2 SE of the mean (not decided at this ensemble size);
 #   - a qualitative row (a rule the band columns cannot express): MATCH iff it held in a majority of the seeds;
-#   - a row NOT REACHED in a seed (its state did not relax) is left out of that row's mean; the row is NOT REACHED
-#     when fewer than half of the seeds reached it. A NaN number in a reached seed (a fit without enough points) is
+#   - a row NOT REACHED in a seed (its state did not relax), or absent from it (a per-state diagnostic of a state
+#     that seed did not analyse), is left out of that row's mean; the row is NOT REACHED when fewer than half of
+#     the seeds reached it. A NaN number in a reached seed (a fit without enough points) is
 #     left out and said; fewer than half finite makes the mean NaN (MISS).
 #
 # The figure shown is the first seed's. OUT/<example>/summary.json holds, per row, every seed's number, the mean,
-# SD, SE and the verdict. Exits 1, naming the file and the row, when the seeds do not hold the same examples and
-# rows (same id, class, paper value and band), or a file is missing.
+# SD, SE and the verdict. Exits 1, naming the file and the row, when the seeds do not hold the same examples, when
+# one row differs between seeds in its class, paper value or band, or when a file is missing.
 set -euo pipefail
 die() { echo "ensemble.sh: $*" >&2; exit 1; }
 (($# >= 3)) || die "usage: ensemble.sh OUT SEED_ROOT SEED_ROOT... (at least two seeds)"
@@ -68,14 +69,11 @@ for name in "${names[@]}"; do
     {
       id = $1
       if (NF != 10) fail("row " id ": " NF " fields, expected 10")
-      if (seed == 1) {
-        if (id in cls) fail("row " id " appears twice")
+      if (!(id in cls)) {  # first seen (rows keep the order in which they first appear)
         order[++rows] = id
-        cls[id] = $2; qty[id] = $3; paper[id] = $5; tol[id] = $6; lo[id] = $8; hi[id] = $9
-      } else {
-        if (!(id in cls)) fail("row " id " is not in the first seed")
-        if ($2 != cls[id] || $5 != paper[id] || $6 != tol[id] || $8 != lo[id] || $9 != hi[id])
-          fail("row " id " differs from the first seed in its class, paper value or band")
+        cls[id] = $2; qty[id] = $3; paper[id] = $5; tol[id] = $6; lo[id] = $8; hi[id] = $9; first_seed[id] = seed
+      } else if ($2 != cls[id] || $5 != paper[id] || $6 != tol[id] || $8 != lo[id] || $9 != hi[id]) {
+        fail("row " id " differs from seed " first_seed[id] " in its class, paper value or band")
       }
       if (seen[id, seed]++) fail("row " id " appears twice")
       value[id, seed] = $4
@@ -93,10 +91,12 @@ for name in "${names[@]}"; do
       printf "{\"example\": %s, \"ensemble\": {\"seeds\": %d, \"members\": [%s]},\n \"comparisons\": [", jstr(name), n, members > json_out
       for (k = 1; k <= rows; ++k) {
         id = order[k]
-        reached = 0; finite = 0; held = 0; sum = 0; values = ""
+        reached = 0; finite = 0; held = 0; sum = 0; values = ""; absent = 0
         for (s = 1; s <= n; ++s) {
-          if (!((id, s) in seen)) {
-            print "ensemble.sh: " name ": row " id " is missing in seed " s " of " n > "/dev/stderr"; exit 1
+          if (!((id, s) in seen)) {  # e.g. a per-state diagnostic of a state that this seed did not analyse
+            absent++
+            values = values (s > 1 ? ", " : "") "null"
+            continue
           }
           v = value[id, s]
           values = values (s > 1 ? ", " : "") jnum(v)
@@ -118,7 +118,7 @@ for name in "${names[@]}"; do
         if (2 * reached < n) {
           result = "NOT REACHED"
           ours = "nan"
-          note = "reached in " reached " of " n " seeds"
+          note = "reached in " reached " of " n " seeds" (absent > 0 ? " (absent from " absent ")" : "")
         } else {
           ours = (mean == "nan") ? "nan" : sprintf("%.4g ± %.2g", mean, sd)
           if (numeric) {
@@ -131,7 +131,8 @@ for name in "${names[@]}"; do
             result = (2 * held > reached) ? "MATCH" : "MISS"
             note = "holds in " held " of " reached " seeds"
           }
-          if (reached < n) note = note "; not reached in " (n - reached) " of " n " seeds"
+          if (reached + absent < n) note = note "; not reached in " (n - reached - absent) " of " n " seeds"
+          if (absent > 0) note = note "; absent from " absent " of " n " seeds"
           if (finite < reached) note = note "; no number in " (reached - finite) " seeds"
         }
         b = basis[id] == "" ? note : basis[id] "; " note

@@ -53,17 +53,28 @@ bash "$repo/scripts/ensemble.sh" "$merged" "$work/seeds/1" "$work/seeds/2" "$wor
 [[ "$(field a.high 7)" == "NOT REACHED" && "$(field a.high 10)" == *"reached in 1 of 3 seeds"* ]] ||
   fail "a.high reached in 1 of 3: $(field a.high 7), $(field a.high 10)"
 
+# A row absent from a seed (a per-state diagnostic of a state that seed did not analyse) is merged over the others.
+seed 3 6.1 0.10 MATCH MATCH
+sed -i '/^a.rises\t/d' "$work/seeds/2/fig_a/comparisons.tsv"
+bash "$repo/scripts/ensemble.sh" "$merged" "$work/seeds/1" "$work/seeds/2" "$work/seeds/3" 2>"$work/err" ||
+  { cat "$work/err" >&2; fail "a row absent from one seed stopped the merge"; }
+[[ "$(field a.rises 7)" == MATCH && "$(field a.rises 10)" == *"holds in 2 of 2 seeds; absent from 1 of 3 seeds"* ]] ||
+  fail "a.rises absent from seed 2: $(field a.rises 7), $(field a.rises 10)"
+grep -q '"id": "a.rises", "class": "measured", "values": \[0.2, null, 0.2\]' "$merged/fig_a/summary.json" ||
+  fail "summary.json does not mark the absent value: $(grep a.rises "$merged/fig_a/summary.json")"
+seed 2 6.0 0.10 MISS "NOT REACHED"
+
 # Seeds that disagree in a row's band are refused, naming the row; so is a seed without an example.
 seed 3 6.1 0.10 MATCH MATCH
 sed -i 's/\t5.9\t6.1\t/\t5.8\t6.2\t/' "$work/seeds/3/fig_a/comparisons.tsv"
 if bash "$repo/scripts/ensemble.sh" "$merged" "$work/seeds/1" "$work/seeds/2" "$work/seeds/3" 2>"$work/err"; then
   fail "seeds with different bands were merged"
 fi
-grep -q "row fabric.N0 differs from the first seed" "$work/err" || fail "no message naming the row: $(cat "$work/err")"
+grep -q "row fabric.N0 differs from seed 1" "$work/err" || fail "no message naming the row: $(cat "$work/err")"
 seed 3 6.1 0.10 MATCH MATCH
 rm -r "$work/seeds/2/fig_b"
 if bash "$repo/scripts/ensemble.sh" "$merged" "$work/seeds/1" "$work/seeds/2" "$work/seeds/3" 2>"$work/err"; then
   fail "a seed without fig_b was merged"
 fi
 grep -q "seeds/2/fig_b/summary.json is missing" "$work/err" || fail "no message naming the missing file: $(cat "$work/err")"
-echo "check_ensemble: all 4 cases behave"
+echo "check_ensemble: all 5 cases behave"
