@@ -136,7 +136,12 @@ run_examples() {
     fi
     polygrain_log "$name done in $((SECONDS - t0)) s"
   done
-  bash scripts/report.sh "$root" "${run_args[*]}" "${failed_here[@]}" || failed_here+=("report of $root")
+  # In an ensemble a seed's NaN (a fit with too few points in that sample) is its own MISS, and ensemble.sh leaves it
+  # out of the mean and says so; the merged report still fails on a NaN mean.
+  local allow="${POLYGRAIN_REPORT_ALLOW_NONFINITE:-0}"
+  ((seeds > 0)) && allow=1
+  POLYGRAIN_REPORT_ALLOW_NONFINITE="$allow" bash scripts/report.sh "$root" "${run_args[*]}" "${failed_here[@]}" ||
+    failed_here+=("report of $root")
   failed+=("${failed_here[@]}")
 }
 
