@@ -101,4 +101,13 @@ if(EXISTS ${_polygrain_reproduce} AND POLYGRAIN_BASH AND POLYGRAIN_GNUPLOT)
                    --fidelity smoke --threads 2
            WORKING_DIRECTORY ${_polygrain_repository})
   set_tests_properties(reproduction.smoke PROPERTIES ENVIRONMENT "POLYGRAIN_SKIP_SETUP=1;POLYGRAIN_REPORT_ALLOW_NONFINITE=1" TIMEOUT 900)
+  # The ensemble path: --seeds 2 runs both seeds into reproduction-ensemble/seeds/, merges them (scripts/ensemble.sh)
+  # and reports the merge (~25 s); it fails if an example, the merge or a report fails.
+  add_test(NAME reproduction.smoke_ensemble
+           COMMAND ${POLYGRAIN_BASH} ${_polygrain_reproduce}
+                   --examples-dir ${CMAKE_CURRENT_BINARY_DIR} --out-root ${CMAKE_CURRENT_BINARY_DIR}/reproduction-ensemble
+                   --fidelity smoke --threads 2 --seeds 2
+           WORKING_DIRECTORY ${_polygrain_repository})
+  set_tests_properties(reproduction.smoke_ensemble PROPERTIES
+    ENVIRONMENT "POLYGRAIN_SKIP_SETUP=1;POLYGRAIN_REPORT_ALLOW_NONFINITE=1" TIMEOUT 900)
 endif()
