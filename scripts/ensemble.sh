@@ -53,7 +53,7 @@ for name in "${names[@]}"; do
     [[ -f "$r/$name/comparisons.tsv" ]] || die "$r/$name/comparisons.tsv is missing (the first seed has it)"
     tsvs+=("$r/$name/comparisons.tsv")
   done
-  # One pass over the seeds' tables, in seed order; rows are keyed by id and kept in the first seed's order.
+  # One pass over the seeds' tables, in seed order; rows are keyed by id and kept in the order they first appear.
   awk -F '\t' -v OFS='\t' -v n="$n" -v tsv_out="$dest/comparisons.tsv" -v json_out="$dest/summary.json" \
       -v name="$name" -v members="$members" '
     function fail(msg) { print "ensemble.sh: " FILENAME ": " msg > "/dev/stderr"; failed = 1; exit 1 }

@@ -89,7 +89,7 @@ done
 shopt -u nullglob
 
 # run_examples <root> <example args...>: every example into <root>/<name>/, its figure, then <root>/report.md.
-# Appends the examples that failed to the global `failed`.
+# Appends what failed (<root>/<name>, or <root>/report.md) to the global `failed`.
 run_examples() {
   local root="$1"
   shift
@@ -141,8 +141,9 @@ run_examples() {
   local allow="${POLYGRAIN_REPORT_ALLOW_NONFINITE:-0}"
   ((seeds > 0)) && allow=1
   POLYGRAIN_REPORT_ALLOW_NONFINITE="$allow" bash scripts/report.sh "$root" "${run_args[*]}" "${failed_here[@]}" ||
-    failed_here+=("report of $root")
-  failed+=("${failed_here[@]}")
+    failed_here+=("report.md")
+  local f
+  for f in "${failed_here[@]}"; do failed+=("$root/$f"); done
 }
 
 start=$SECONDS
@@ -163,6 +164,6 @@ else
 fi
 
 if ((${#failed[@]} > 0)); then
-  polygrain_die "${#failed[@]} of ${#names[@]} examples failed: ${failed[*]} (see the report.md of each run)"
+  polygrain_die "${#failed[@]} failure(s): ${failed[*]} (see the messages above and each run's report.md)"
 fi
 polygrain_log "OK: ${#names[@]} examples in $((SECONDS - start)) s; see $root/report.md"
