@@ -131,9 +131,9 @@ static int run_example(int argc, char** argv) {
   std::clock_t const cpu_start = std::clock();
 
   double const p0 = preset.pressure;
-  // Step of σ1: 0.05 p0 (paper) resolves q/p near the peak to ~0.013 (φ_f to ~1°); quick takes 0.1 p0 (half the
+  // Step of σ1: 0.05 p0 (full and paper) resolves q/p near the peak to ~0.013 (φ_f to ~1°); quick takes 0.1 p0 (half the
   // steps: the quick main job must stay within minutes), smoke 0.2 p0.
-  double const dsigma1 = (opt.smoke() ? 0.2 : opt.paper() ? 0.05 : 0.1) * p0;
+  double const dsigma1 = (opt.smoke() ? 0.2 : opt.paper_scale() ? 0.05 : 0.1) * p0;
   double const sigma1_cap = 10 * p0;  // safety cap σ1 = 10 σ3 (q/p = 0.82, beyond any stable state of μ = 0.25)
   int const max_steps = int(std::lround((sigma1_cap - p0) / dsigma1));
   double const dt = prm.time_step(), t0 = prm.loading_time(), t_s = prm.t_s();

@@ -62,7 +62,7 @@ struct contour_press {
 
 static int run_example(int argc, char** argv) {
   auto const opt = examples::parse_options(argc, argv, "out/compression_vtk");
-  int const n = opt.paper() ? 20 : 10;
+  int const n = opt.paper_scale() ? 20 : 10;
   // Units: ℓ = 1, kn = 1, ρ = 1 (t_s = 1); the paper's dimensionless law (α1 = 0.1, α2 = 0.5, ζ = 0.33, μ = 0.25).
   double const ell = 1, rho = 1;
   auto const law = polygrain::contact::make_paper_law<double>(1.0, 0.33, 0.25, 10.0, 2.0, 1e-9 * ell);
@@ -75,10 +75,10 @@ static int run_example(int argc, char** argv) {
     if (smp.on_contour[k]) press.contour.push_back(k);
   press.force = 2e-3 * 1.0 * ell;  // 2e-3 kn·ℓ per contour polygon: overlap depths of order 1e-3 ℓ
   double const dt = 0.0015;  // gear5 with the paper's damping: Voronoi packings go unstable at 0.003 t_s (docs/engine.md)
-  double const t_end = opt.paper() ? 200 : 40;
+  double const t_end = opt.paper_scale() ? 200 : 40;
   press.ramp = 0.5 * t_end;
   std::size_t const steps = std::size_t(t_end / dt + 0.5);
-  std::size_t const snapshots = opt.paper() ? 100 : 20;
+  std::size_t const snapshots = opt.paper_scale() ? 100 : 20;
   std::size_t const every = steps / snapshots;
 
   using sim_t = polygrain::simulation<polygrain::contact::paper_law<double>, polygrain::integrate::gear5<double>,

@@ -143,7 +143,7 @@ static int run_example(int argc, char** argv) {
   // 2. A simulation with it: a Voronoi sample settling under gravity in a container made of its own cells: the
   //    bottom lattice row and the left and right lattice columns are fixed (without side walls the pile,
   //    which starts with vertical sides, would slowly collapse sideways and never come to rest).
-  int const n = opt.paper() ? 12 : 6;
+  int const n = opt.paper_scale() ? 12 : 6;
   auto const t = polygrain::geometry::voronoi_tessellation<double>(n, n, ell, opt.seed);
   auto const smp = polygrain::geometry::build_sample(t);
   auto scene = polygrain::engine::make_scene(smp.polygons, rho);
@@ -158,7 +158,7 @@ static int run_example(int argc, char** argv) {
   polygrain::simulation<law_type, polygrain::integrate::gear5<double>> sim(std::move(scene), law);
   sim.set_gravity({0, -g});
   double const dt = 0.004;  // stable for this law (the pile settles); the paper's law needs ≤ 0.002 (docs/engine.md)
-  double const t_end = opt.paper() ? 600 : 200;
+  double const t_end = opt.paper_scale() ? 600 : 200;
   std::size_t const steps = std::size_t(t_end / dt);
   double weight = 0;
   for (std::size_t i = 0; i < sim.size(); ++i) weight += fixed[i] ? 0 : sim.bodies().mass[i] * g;

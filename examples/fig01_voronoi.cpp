@@ -115,7 +115,7 @@ std::pair<double, double> ensemble(std::vector<cell_stats> const& runs, F f) {
 
 static int run_example(int argc, char** argv) {
   auto const opt = examples::parse_options(argc, argv, "out/fig01_voronoi");
-  int const n = opt.paper() ? 40 : 20;  // lattice of the statistics
+  int const n = opt.paper_scale() ? 40 : 20;  // lattice of the statistics
   int const realizations = 40;
   int const figure_n = 20;
   double const ell = 1;  // everything below is in units of ℓ

@@ -35,7 +35,7 @@ struct step_record {
 
 static int run_example(int argc, char** argv) {
   auto const opt = examples::parse_options(argc, argv, "out/fig02_contact_line");
-  int const steps = opt.paper() ? 6000 : 600;  // steps of the down-and-up stroke
+  int const steps = opt.paper_scale() ? 6000 : 600;  // steps of the down-and-up stroke
   double const kn = 160e6;                     // Pa (paper)
   double const ell = 1e-3;                     // m: the lattice length; shapes below are in units of ℓ
 

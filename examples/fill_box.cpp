@@ -48,7 +48,7 @@ double kinetic_energy(sim_t const& sim) {
 
 static int run_example(int argc, char** argv) {
   auto const opt = examples::parse_options(argc, argv, "out/fill_box");
-  int const n = opt.paper() ? 20 : opt.smoke() ? 5 : 10;
+  int const n = opt.paper_scale() ? 20 : opt.smoke() ? 5 : 10;
   // The paper's law in reduced units: kn = 1, ζ = 0.33, μ = 0.25, α1 = 0.1 (γn = 10/t_s), α2 = 0.5 (γt = 2/t_s).
   double const ell = 1, rho = 1, kn = 1;
   auto const law = polygrain::contact::make_paper_law<double>(kn, 0.33, 0.25, 10.0, 2.0, 1e-9 * ell);
@@ -85,8 +85,8 @@ static int run_example(int argc, char** argv) {
   double const dt = 0.02;  // velocity Verlet: stable to ~0.06 t_s on Voronoi packings (docs/integrators.md)
   // Phases, in t_s: the pour (the top row falls ~0.2 n ℓ + clearance: √(2h/g) ≈ 100–300 t_s, then settles), the
   // approach of the top wall at 0.05 ℓ/t_s until it touches a grain, and the press under the servo.
-  double const fill_time = opt.smoke() ? 200 : opt.paper() ? 1200 : 600;
-  double const press_time = opt.smoke() ? 100 : opt.paper() ? 800 : 400;
+  double const fill_time = opt.smoke() ? 200 : opt.paper_scale() ? 1200 : 600;
+  double const press_time = opt.smoke() ? 100 : opt.paper_scale() ? 800 : 400;
   double const approach_speed = 0.05 * ell;
   double const servo_gain = 20 * ell;  // gain·kn·dt/ℓ = 0.4, inside the stable range (~1; docs/concepts/boundary_driver.md)
   std::size_t const snapshot_every = std::size_t(20 / dt + 0.5);  // a snapshot every 20 t_s

@@ -342,13 +342,14 @@ static int run_example(int argc, char** argv) {
   std::vector<char*> rest;
   auto const x = parse_extra(argc, argv, rest);
   auto const opt = examples::parse_options(int(rest.size()), rest.data(), "out/h0_checks");
-  // The presets: smoke and quick as everywhere; "paper" here means the quick protocol (α4 = 100, its relaxation
-  // limits) on a 20×20 sample, not the paper's α4 = 10⁴ (rate_check: h changes by < 0.4 % from α4 = 50 to 200).
+  // The presets: smoke and quick as everywhere; "full" and "paper" here mean the quick protocol (α4 = 100, its
+  // relaxation limits) on a 20×20 sample, not the paper's α4 = 10⁴ (rate_check: h changes by < 0.4 % from α4 = 50
+  // to 200).
   examples::example_options base = opt;
-  if (opt.paper()) base.fidelity = "quick";
+  if (opt.paper_scale()) base.fidelity = "quick";
   auto preset = examples::make_lab_preset(base);
   preset.fidelity = opt.fidelity;
-  if (opt.paper()) preset.lattice = 20;
+  if (opt.paper_scale()) preset.lattice = 20;
   if (x.side != 0) preset.lattice = x.side;
   std::size_t const circle = x.circle != 0 ? x.circle : opt.smoke() ? 5 : preset.directions;
   preset.directions = circle;

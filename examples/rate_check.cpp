@@ -314,7 +314,8 @@ static int run_example(int argc, char** argv) {
   if (alpha4s.empty())
     alpha4s = opt.smoke() ? std::vector<double>{10, 20}
               : opt.paper() ? std::vector<double>{1250, 2500, 5000, 10000}
-                            : std::vector<double>{12.5, 25, 50, 100, 200};
+              : opt.fidelity == "full" ? std::vector<double>{25, 50, 100, 200, 400, 800}
+                                       : std::vector<double>{12.5, 25, 50, 100, 200};
   double const p = preset.pressure, q = qp * p;
   auto const smp = preset.sample();
   auto const thetas = protocol::probe_directions<double>(preset.directions);

@@ -88,7 +88,7 @@ static int run_example(int argc, char** argv) {
   double const w0 = std::sqrt(p.kn / m_eff);  // = √2 / t_s
   // Step: 2.5e-4/ω0 (quick) or 6.25e-5/ω0 (paper), far below Gear's damping limit (γn·dt < 0.163 for pure drag,
   // here at most 7e-3). A coarser run at 4·dt measures the discretisation error.
-  double const dt = (opt.paper() ? 6.25e-5 : 2.5e-4) / w0;
+  double const dt = (opt.paper_scale() ? 6.25e-5 : 2.5e-4) / w0;
   double const v0 = 0.01 * p.ell * w0;  // peak overlap depth ≈ 0.01 ℓ, as in the packings
   double const gap = 1e-3 * p.ell;
   // Tolerance. The dashpot force jumps from 0 to γn·m·v0 when the contact opens, and is γn·m·v_sep ≠ 0 when it

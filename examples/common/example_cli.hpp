@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
-// The command line shared by every figure example: --fidelity smoke|quick|paper, --seed N, --threads N, --out DIR.
-// smoke is the tiny preset the ctest smoke tests run (every code path, numbers not meaningful).
+// The command line shared by every figure example: --fidelity smoke|quick|full|paper, --seed N, --threads N,
+// --out DIR. smoke is the tiny preset the ctest smoke tests run (every code path, numbers not meaningful); full and
+// paper share the paper's sample size (20×20) and grid, full with the loading time rate_check supports at that
+// size, paper with the literal α4 = 10⁴ (docs/reproduction.md, "Presets").
 // Unknown options and bad values stop the program with a message naming them (exit code 2).
 #pragma once
 
@@ -14,17 +16,21 @@
 namespace examples {
 
 struct example_options {
-  std::string fidelity = "quick";  ///< "smoke" (seconds, ctest), "quick" (minutes, the README's main job) or "paper"
+  /// "smoke" (seconds, ctest), "quick" (minutes, the README's main job), "full" (hours: the paper's sample and grid)
+  /// or "paper" (days: full with the paper's α4 = 10⁴, for clusters)
+  std::string fidelity = "quick";
   unsigned long long seed = 1;
   unsigned threads = 1;
   std::filesystem::path out;  ///< output folder, created if missing
   bool paper() const { return fidelity == "paper"; }
   bool smoke() const { return fidelity == "smoke"; }
+  /// The paper's scale (20×20 samples, 36 directions, finer steps): full and paper.
+  bool paper_scale() const { return fidelity == "full" || fidelity == "paper"; }
 };
 
 [[noreturn]] inline void usage_error(char const* program, std::string const& what) {
   std::cerr << program << ": " << what << "\nusage: " << program
-            << " [--fidelity smoke|quick|paper] [--seed N] [--threads N] [--out DIR]\n";
+            << " [--fidelity smoke|quick|full|paper] [--seed N] [--threads N] [--out DIR]\n";
   std::exit(2);
 }
 
@@ -49,8 +55,8 @@ inline example_options parse_options(int argc, char** argv, std::string const& d
     };
     if (arg == "--fidelity") {
       o.fidelity = next();
-      if (o.fidelity != "smoke" && o.fidelity != "quick" && o.fidelity != "paper")
-        usage_error(argv[0], "--fidelity expects smoke, quick or paper, got '" + o.fidelity + "'");
+      if (o.fidelity != "smoke" && o.fidelity != "quick" && o.fidelity != "full" && o.fidelity != "paper")
+        usage_error(argv[0], "--fidelity expects smoke, quick, full or paper, got '" + o.fidelity + "'");
     } else if (arg == "--seed") {
       o.seed = number(next());
     } else if (arg == "--threads") {

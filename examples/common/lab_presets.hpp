@@ -16,6 +16,9 @@
 
 namespace examples {
 
+/// The loading time of the full preset: the α4 ladder of rate_check at 20×20 (docs/reproduction.md "Presets").
+inline constexpr double full_alpha4 = 100;
+
 struct lab_preset {
   std::string fidelity;
   int lattice = 10;                   ///< the sample is lattice × lattice Voronoi polygons
@@ -56,8 +59,10 @@ struct lab_preset {
 };
 
 /// smoke: 5×5, α4 = 20, 6 directions (the Fourier sums need ≥ 5), 2 states (seconds: ctest). quick: 10×10, α4 = 100, 12 directions, q/p = 0 …
-/// 0.7 (minutes: the README's main job; α4 from rate_check, docs/protocol.md). paper: 20×20, α4 = 10⁴,
-/// 36 directions (hours).
+/// 0.7 (minutes: the README's main job; α4 from rate_check, docs/protocol.md). full: the paper's sample, directions
+/// and grid (20×20, 36 directions) with quick's relaxation limits and the α4 that rate_check supports at 20×20
+/// (hours on 2 cores; docs/reproduction.md "Presets"). paper: full with the paper's α4 = 10⁴ and relaxation limits
+/// scaled with it (days: clusters).
 inline lab_preset make_lab_preset(example_options const& opt) {
   lab_preset p;
   p.fidelity = opt.fidelity;
@@ -70,13 +75,19 @@ inline lab_preset make_lab_preset(example_options const& opt) {
     p.protocol.stage_fraction = 0.25;
     p.protocol.relaxation.window = 10;
     p.protocol.relaxation.max_time = 200;
-  } else if (opt.paper()) {
+  } else if (opt.paper_scale()) {
     p.lattice = 20;
     p.directions = 36;
     p.q_over_p = {0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7};
-    p.protocol.alpha4 = 1e4;
-    p.protocol.relaxation.window = 100;
-    p.protocol.relaxation.max_time = 1e5;
+    if (opt.paper()) {
+      p.protocol.alpha4 = 1e4;
+      p.protocol.relaxation.window = 100;
+      p.protocol.relaxation.max_time = 1e5;
+    } else {
+      p.protocol.alpha4 = full_alpha4;
+      p.protocol.relaxation.window = 20;
+      p.protocol.relaxation.max_time = 2000;
+    }
   } else {
     p.lattice = 10;
     p.directions = 12;

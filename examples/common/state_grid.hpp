@@ -64,12 +64,13 @@ struct grid_state {
 };
 
 /// The states every figure of the preset draws on: p = preset.pressure at each q/p of the grid (probed); the other
-/// pressures of Fig. 14 (probed, coarser grid except at paper fidelity); q/p = 0.35 and 0.65 for Fig. 12 (contacts
+/// pressures of Fig. 14 (probed, coarser grid except at full and paper fidelity); q/p = 0.35 and 0.65 for Fig. 12 (contacts
 /// only; 0.1 is in the grid).
 inline std::vector<grid_point> grid_points(lab_preset const& preset) {
   std::vector<grid_point> g;
   for (double qp : preset.q_over_p) g.push_back({preset.pressure, qp, true});
-  std::vector<double> other = preset.fidelity == "paper"   ? preset.q_over_p
+  bool const paper_grid = preset.fidelity == "paper" || preset.fidelity == "full";
+  std::vector<double> other = paper_grid                   ? preset.q_over_p
                               : preset.fidelity == "smoke" ? std::vector<double>{0.0}
                                                            : std::vector<double>{0.0, 0.2, 0.4, 0.6};
   for (double p : {preset.pressure / 2, preset.pressure * 2})
