@@ -4,8 +4,9 @@
 // state (Bardet) for E, ν, α, φ, ψ, h, and reports how much each changes against 2·α4 and the cheapest α4 under 5 %.
 // Writes rate_check.csv, rate_changes.csv, rate_curves.csv, rate_probes.csv and summary.json into --out.
 // Extra options (before the common ones are parsed): --qp X (q/p of the state, default 0.25) and
-// --alpha4 a,b,c (increasing loading times; default by fidelity), --directions N (probe directions, default the
-// preset's: a cheaper ladder at 20×20 with --fidelity paper --directions 12).
+// --alpha4 a,b,c (increasing loading times; default by fidelity: at full the preset's α4 with its half and double),
+// --directions N (probe directions, default the preset's, 12 at full; the 20×20 ladder of docs/reproduction.md:
+// --fidelity full --directions 12 --alpha4 25,50,100,200,400,800).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -310,11 +311,15 @@ static int run_example(int argc, char** argv) {
   }
   auto const opt = examples::parse_options(int(rest.size()), rest.data(), "out/rate_check");
   auto preset = examples::make_lab_preset(opt);
+  // At full fidelity the check of the preset's α4 probes 12 directions (the constants it compares change by < 0.1 %
+  // from 12 to 36 directions at quick fidelity; docs/tradeoffs.md), a third of the preset's cost.
+  if (directions == 0 && opt.fidelity == "full") directions = 12;
   if (directions > 0) preset.directions = directions;
   if (alpha4s.empty())
     alpha4s = opt.smoke() ? std::vector<double>{10, 20}
               : opt.paper() ? std::vector<double>{1250, 2500, 5000, 10000}
-              : opt.fidelity == "full" ? std::vector<double>{25, 50, 100, 200, 400, 800}
+              : opt.fidelity == "full"
+                  ? std::vector<double>{examples::full_alpha4 / 2, examples::full_alpha4, 2 * examples::full_alpha4}
                                        : std::vector<double>{12.5, 25, 50, 100, 200};
   double const p = preset.pressure, q = qp * p;
   auto const smp = preset.sample();

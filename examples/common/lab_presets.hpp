@@ -17,7 +17,7 @@
 namespace examples {
 
 /// The loading time of the full preset: the α4 ladder of rate_check at 20×20 (docs/reproduction.md "Presets").
-inline constexpr double full_alpha4 = 100;
+inline constexpr double full_alpha4 = 200;
 
 struct lab_preset {
   std::string fidelity;
