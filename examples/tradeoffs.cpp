@@ -8,8 +8,9 @@
 //   tradeoffs [--fidelity smoke|quick] [--seed N] [--threads N] [--out DIR] [--knobs dt,integrator,...]
 // Knobs: dt, integrator, alpha4, relaxation, directions, scalar, overlap, size, seed (default: all).
 // Every run is cached in <out>/runs/ (one file per setting, written atomically) and reused: a killed study resumes.
-// Writes tradeoffs.csv (one row per setting), tradeoffs_spread.csv (the seed spread), summary.json (the baseline's deviation per knob and constant, the
-// seed spread) into --out; examples/figures/tradeoffs.gp draws tradeoffs.png.
+// Writes into --out: tradeoffs.csv (one row per setting), tradeoffs_spread.csv (the seed spread), expected_error.md
+// (the baseline preset's deviation per knob: the table scripts/report.sh quotes) and summary.json (the same numbers,
+// exact); examples/figures/tradeoffs.gp draws tradeoffs.png.
 #define BOOST_GEOMETRY_NO_ROBUSTNESS  // the Boost.Geometry strategy, one of the knobs (geometry/boost_geometry_overlap.hpp)
 
 #include <algorithm>
@@ -23,6 +24,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -43,6 +45,7 @@
 #include "polygrain/integrate/gear.hpp"
 #include "polygrain/integrate/velocity_verlet.hpp"
 #include "polygrain/io/json_writer.hpp"
+#include "polygrain/protocol/lab_simulation.hpp"
 #include "polygrain/protocol/prepare_state.hpp"
 #include "polygrain/protocol/probe_set.hpp"
 
@@ -107,19 +110,24 @@ protocol::protocol_parameters<S> convert(protocol::protocol_parameters<double> c
   return p;
 }
 
-/// The laboratory of lab_simulation.hpp with the integrator and the overlap strategy as the setting's knobs.
+/// The laboratory of protocol/lab_simulation.hpp with the overlap strategy as a knob too (lab_simulation fixes the
+/// fast clipper).
 template <class S, class Integrator, class Overlap>
 auto make_simulation(polygrain::geometry::sample<S> const& smp, protocol::protocol_parameters<S> const& p) {
-  p.validate();
-  polygrain::boundary::stress_contour_options<S> o;
-  o.gamma_b = p.gamma_b / p.t_s();
-  o.damping = p.damping;
-  using sim_t = polygrain::engine::simulation<polygrain::contact::paper_law<S>, Integrator,
-                                              polygrain::boundary::stress_contour<S>,
-                                              polygrain::broadphase::cell_list<S>, S, Overlap>;
-  return sim_t(polygrain::engine::make_scene(smp.polygons, p.material.rho),
-               polygrain::contact::make_paper_law(p.material), Integrator{},
-               polygrain::boundary::stress_contour<S>(o), polygrain::broadphase::cell_list<S>{}, Overlap{});
+  if constexpr (std::is_same_v<Overlap, polygrain::geometry::convex_clipper>) {
+    return protocol::make_lab_simulation<S, Integrator>(smp, p);
+  } else {
+    p.validate();
+    polygrain::boundary::stress_contour_options<S> o;
+    o.gamma_b = p.gamma_b / p.t_s();
+    o.damping = p.damping;
+    using sim_t = polygrain::engine::simulation<polygrain::contact::paper_law<S>, Integrator,
+                                                polygrain::boundary::stress_contour<S>,
+                                                polygrain::broadphase::cell_list<S>, S, Overlap>;
+    return sim_t(polygrain::engine::make_scene(smp.polygons, p.material.rho),
+                 polygrain::contact::make_paper_law(p.material), Integrator{},
+                 polygrain::boundary::stress_contour<S>(o), polygrain::broadphase::cell_list<S>{}, Overlap{});
+  }
 }
 
 /// One state prepared and probed: its probes, its coordination, its cost.
@@ -509,6 +517,42 @@ static int run_example(int argc, char** argv) {
       f << (k ? "," : "") << (std::isfinite(spread[k]) ? b : "nan");
     }
     f << '\n';
+  }
+  // The preset's expected error from each knob, in readable units (the table scripts/report.sh puts in the report).
+  {
+    std::ofstream md(opt.out / "expected_error.md");
+    auto readable = [](double d, int k) {
+      char b[64];
+      if (!std::isfinite(d)) return std::string("n/a");
+      if (k == 2) std::snprintf(b, sizeof b, "%.2g", d);
+      else if (k == 3 || k == 4) std::snprintf(b, sizeof b, "%.2g°", 2 * std::asin(std::min(1.0, d / 2)) * 180 / pi);
+      else std::snprintf(b, sizeof b, "%.2g %%", 100 * d);
+      return std::string(b);
+    };
+    md << "| knob | the preset's setting against | N0 | E0 | ν0 | φ | ψ | h | CPU of that setting / the preset's |\n"
+       << "|---|---|---|---|---|---|---|---|---|\n";
+    double total[n_constants] = {};
+    for (auto const* knob : all_knobs) {
+      row const* ref = reference_of(knob);
+      row const* b = nullptr;
+      for (auto const& r : rows)
+        if (r.st.knob == knob && r.baseline && r.failure.empty()) b = &r;
+      if (!ref || !b || ref->st.key() == b->st.key() || std::string(knob) == "seed") continue;
+      md << "| " << knob << " | " << ref->st.label << " |";
+      for (int k = 0; k < n_constants; ++k) {
+        double const d = deviation(value_of(b->c, k), value_of(ref->c, k), k);
+        total[k] += d;
+        md << ' ' << readable(d, k) << " |";
+      }
+      char ratio[32];
+      std::snprintf(ratio, sizeof ratio, "%.1f×", ref->c.cpu / b->c.cpu);
+      md << ' ' << ratio << " |\n";
+    }
+    md << "| **sum** (an upper estimate: the knobs' errors need not add) | |";
+    for (int k = 0; k < n_constants; ++k) md << ' ' << readable(total[k], k) << " |";
+    md << " |\n| seed spread (one SD over " << (opt.smoke() ? 2 : 5) << " seeds) | |";
+    for (int k = 0; k < n_constants; ++k) md << ' ' << readable(spread[k], k) << " |";
+    md << " |\n";
   }
   std::ofstream js(opt.out / "summary.json");
   polygrain::io::json_writer j(js);
