@@ -104,6 +104,15 @@ for n in "${names[@]}"; do
   fi
 done
 
+# The preset's expected numerical error (docs/tradeoffs.md): the table measured for this fidelity, if there is one.
+fidelity=""
+for n in "${names[@]}"; do
+  [[ -f "$root/$n/summary.json" ]] || continue
+  fidelity="$(sed -n 's/.*"fidelity":"\([a-z]*\)".*/\1/p' "$root/$n/summary.json" | head -n 1)"
+  [[ -n "$fidelity" ]] && break
+done
+expected_error=docs/figures/tradeoffs/expected_error-${fidelity:-none}.md
+
 counted=$((match + miss + unreached))
 not_counted=$((listed[derived] + listed[diagnostic] + listed["project rule"] + listed[alternative]))
 totals="$counted measured numbers of the paper, each counted once: **$match MATCH, $miss MISS, $unreached NOT REACHED**"
@@ -127,6 +136,17 @@ totals+=" $repeats repeats of a measured row in a second figure."
   echo "$totals"
   echo
   cat "$body"
+  echo "## Expected numerical error of this preset"
+  echo
+  if [[ -f "$expected_error" ]]; then
+    echo "How far each number of this preset may lie from the same number at the most accurate settings measured, knob by" \
+      "knob (docs/tradeoffs.md; from $expected_error, measured once for the preset, not in this run):"
+    echo
+    cat "$expected_error"
+  else
+    echo "Not measured for the ${fidelity:-unknown} preset (docs/tradeoffs.md)."
+  fi
+  echo
   echo "## Totals"
   echo
   echo "$totals"

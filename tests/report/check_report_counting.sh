@@ -35,6 +35,9 @@ grep -q 'MATCH (counted in fig_a)' "$good/report.md" || fail "the repeat of fabr
 grep -q 'limit \\| with a bar' "$good/report.md" || fail "a | inside a quantity is not escaped in the Markdown table"
 grep -q '3 measured numbers of the paper, each counted once: \*\*1 MATCH, 1 MISS, 1 NOT REACHED\*\*' "$good/report.md" ||
   fail "report.md totals line is wrong"
+# The summaries name no preset: the expected-error section says it has no table rather than showing another's.
+grep -q '^## Expected numerical error of this preset$' "$good/report.md" || fail "report.md has no expected-error section"
+grep -q 'Not measured for the unknown preset' "$good/report.md" || fail "an unknown preset got an expected-error table"
 
 # 2. One id with two verdicts must fail.
 bad="$work/two_verdicts"
