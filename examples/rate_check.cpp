@@ -311,8 +311,9 @@ static int run_example(int argc, char** argv) {
   }
   auto const opt = examples::parse_options(int(rest.size()), rest.data(), "out/rate_check");
   auto preset = examples::make_lab_preset(opt);
-  // At full fidelity the check of the preset's α4 probes 12 directions (the constants it compares change by < 0.1 %
-  // from 12 to 36 directions at quick fidelity; docs/tradeoffs.md), a third of the preset's cost.
+  // At full fidelity the check of the preset's α4 probes 12 directions, a third of the preset's cost: from 12 to 36
+  // directions E, ν, h change by ≤ 0.02 % and φ by 0.7° at quick fidelity (docs/tradeoffs.md), well inside the
+  // criterion's 5 % (2.9° for φ, ψ).
   if (directions == 0 && opt.fidelity == "full") directions = 12;
   if (directions > 0) preset.directions = directions;
   if (alpha4s.empty())

@@ -6,9 +6,9 @@
 // measured. The deviation of each constant from its knob's most accurate affordable setting against the cost is the
 // work–precision plot; the seeds give the spread a numerical error should stay below.
 //   tradeoffs [--fidelity smoke|quick] [--seed N] [--threads N] [--out DIR] [--knobs dt,integrator,...]
-// Knobs: dt, integrator, alpha4, relaxation, directions, scalar, overlap, size, seed (default: all).
+// Knobs: dt, integrator, alpha4, relaxation, directions, scalar, roundoff, overlap, size, seed (default: all).
 // Every run is cached in <out>/runs/ (one file per setting, written atomically) and reused: a killed study resumes.
-// Writes into --out: tradeoffs.csv (one row per setting), tradeoffs_spread.csv (the seed spread), expected_error.md
+// Writes into --out: tradeoffs.csv and tradeoffs.md (one row per setting), tradeoffs_spread.csv (the seed spread), expected_error.md
 // (the baseline preset's deviation per knob: the table scripts/report.sh quotes) and summary.json (the same numbers,
 // exact); examples/figures/tradeoffs.gp draws tradeoffs.png.
 #define BOOST_GEOMETRY_NO_ROBUSTNESS  // the Boost.Geometry strategy, one of the knobs (geometry/boost_geometry_overlap.hpp)
@@ -66,13 +66,15 @@ struct setting {
   double dt = 0.02, alpha4 = 100, tolerance = 1;  ///< tolerance: factor on the three relaxation criteria
   std::size_t directions = 12;
   bool gear5 = false, single = false, boost = false;
+  bool centred = false;  ///< the sample translated so that its lattice rectangle is centred on the origin
   unsigned long long seed = 1;
   bool reference = false;  ///< the knob's most accurate setting: the others' deviations are measured from it
   /// The file name of its run: every field that changes the result.
   std::string key() const {
     char b[256];
-    std::snprintf(b, sizeof b, "L%d_dt%g_a%g_tol%g_d%zu_%s_%s_%s_s%llu", lattice, dt, alpha4, tolerance, directions,
-                  gear5 ? "gear5" : "verlet", single ? "float" : "double", boost ? "boost" : "clipper", seed);
+    std::snprintf(b, sizeof b, "L%d_dt%g_a%g_tol%g_d%zu_%s_%s_%s_s%llu%s", lattice, dt, alpha4, tolerance, directions,
+                  gear5 ? "gear5" : "verlet", single ? "float" : "double", boost ? "boost" : "clipper", seed,
+                  centred ? "_centred" : "");
     return b;
   }
 };
@@ -142,8 +144,16 @@ struct state_run {
 template <class S, class Integrator, class Overlap>
 state_run<S> run_state(setting const& st, examples::lab_preset const& preset, double qp, unsigned threads) {
   auto prm = convert<S>(preset.protocol);
-  auto const smp = polygrain::geometry::build_sample(
+  auto smp = polygrain::geometry::build_sample(
       polygrain::geometry::voronoi_tessellation<S>(st.lattice, st.lattice, prm.material.ell, st.seed));
+  if (st.centred) {  // float resolves overlaps relative to the coordinates' magnitude: halve it
+    polygrain::vec2<S> const shift(smp.width / 2, smp.height / 2);
+    for (auto& poly : smp.polygons) {
+      auto w = poly.world_vertices();
+      for (auto& v : w) v -= shift;
+      poly = polygrain::geometry::polygon<S>(w.data(), w.size());
+    }
+  }
   state_run<S> r;
   S const p = S(preset.pressure), q = S(qp) * p;
   double c0 = cpu_seconds();
@@ -324,6 +334,11 @@ std::vector<setting> make_settings(bool smoke, setting const& base) {
   add("directions", std::to_string(full_circle), [&](setting& x) { x.directions = full_circle; }, true);
   add("scalar", "double", [](setting&) {}, true);
   add("scalar", "float", [](setting& x) { x.single = true; });
+  // At the sample's corner float cannot resolve p/kn = 1e-3 (prepare_state refuses it, naming why); centred, it can.
+  add("scalar", "float centred", [](setting& x) { x.single = true, x.centred = true; });
+  // The round-off floor: the same sample in double, translated. Deviations below this one are chaos, not the knob.
+  add("roundoff", "double", [](setting&) {}, true);
+  add("roundoff", "double centred", [](setting& x) { x.centred = true; });
   add("overlap", "clipper", [](setting&) {}, true);
   add("overlap", "boost", [](setting& x) { x.boost = true; });
   std::vector<int> const sizes = smoke ? std::vector<int>{4, 5} : std::vector<int>{6, 8, 10, 14, 20};
@@ -354,6 +369,19 @@ double deviation(double x, double ref, int k) {
   return std::abs(x - ref) / std::abs(ref);
 }
 
+/// A deviation in readable units: % for N0, E0, h; absolute for ν0; degrees for φ, ψ (back from 2 sin(|Δ|/2)).
+std::string readable_deviation(double d, int k) {
+  char b[64];
+  if (!std::isfinite(d)) return "n/a";
+  if (k == 2)
+    std::snprintf(b, sizeof b, "%.2g", d);
+  else if (k == 3 || k == 4)
+    std::snprintf(b, sizeof b, "%.2g°", 2 * std::asin(std::min(1.0, d / 2)) * 180 / pi);
+  else
+    std::snprintf(b, sizeof b, "%.2g %%", 100 * d);
+  return b;
+}
+
 }  // namespace
 
 static int run_example(int argc, char** argv) {
@@ -381,11 +409,11 @@ static int run_example(int argc, char** argv) {
   base.seed = opt.seed;
   auto settings = make_settings(opt.smoke(), base);
   static char const* const all_knobs[] = {"dt", "integrator", "alpha4", "relaxation", "directions",
-                                          "scalar", "overlap", "size", "seed"};
+                                          "scalar", "roundoff", "overlap", "size", "seed"};
   for (auto const& k : knobs)
     if (std::find(std::begin(all_knobs), std::end(all_knobs), k) == std::end(all_knobs))
       examples::usage_error(argv[0], "unknown knob '" + k + "' (dt, integrator, alpha4, relaxation, directions, "
-                                     "scalar, overlap, size, seed)");
+                                     "scalar, roundoff, overlap, size, seed)");
   if (!knobs.empty())
     settings.erase(std::remove_if(settings.begin(), settings.end(),
                                   [&](setting const& s) { return std::find(knobs.begin(), knobs.end(), s.knob) == knobs.end(); }),
@@ -429,7 +457,7 @@ static int run_example(int argc, char** argv) {
       }
       r.baseline = r.st.lattice == base.lattice && r.st.dt == base.dt && !r.st.gear5 && r.st.alpha4 == base.alpha4 &&
                    r.st.tolerance == 1 && r.st.directions == base.directions && !r.st.single && !r.st.boost &&
-                   r.st.seed == base.seed;
+                   r.st.seed == base.seed && !r.st.centred;
       rows.push_back(r);
     }
     auto const& c = o.entries.front();
@@ -447,10 +475,15 @@ static int run_example(int argc, char** argv) {
     return nullptr;
   };
   double spread[n_constants];
+  std::size_t spread_seeds = 0;
+  for (auto const& r : rows)
+    if (r.st.knob == "seed" && r.failure.empty() && r.c.unconverged == 0) ++spread_seeds;
   for (int k = 0; k < n_constants; ++k) {
     std::vector<double> v;
     for (auto const& r : rows)
-      if (r.st.knob == "seed" && r.failure.empty() && std::isfinite(value_of(r.c, k))) v.push_back(value_of(r.c, k));
+      // Equilibrium states only: a seed whose relaxations hit their caps is listed, not part of the spread.
+      if (r.st.knob == "seed" && r.failure.empty() && r.c.unconverged == 0 && std::isfinite(value_of(r.c, k)))
+        v.push_back(value_of(r.c, k));
     double m = 0, s2 = 0;
     for (double x : v) m += x;
     m /= double(v.size());
@@ -466,6 +499,7 @@ static int run_example(int argc, char** argv) {
                                   "steps", "unconverged"};
     for (auto n : constant_names) cols.push_back(n);
     for (auto n : constant_names) cols.push_back(std::string("dev_") + n);
+    cols.push_back("centred");
     cols.push_back("failure");
     std::ofstream csv(opt.out / "tradeoffs.csv");
     auto write_line = [&csv](std::vector<std::string> const& cells) {
@@ -500,6 +534,7 @@ static int run_example(int argc, char** argv) {
       for (int k = 0; k < n_constants; ++k) cell(value_of(r.c, k));
       for (int k = 0; k < n_constants; ++k)
         cell(ref && r.st.knob != "seed" ? deviation(value_of(r.c, k), value_of(ref->c, k), k) : nan_);
+      cells.push_back(r.st.centred ? "1" : "0");
       std::string f = r.failure;
       std::replace(f.begin(), f.end(), '"', '\'');
       cells.push_back(f.empty() ? "" : "\"" + f + "\"");
@@ -518,40 +553,64 @@ static int run_example(int argc, char** argv) {
     }
     f << '\n';
   }
+  // Every setting as a markdown table (docs/tradeoffs.md quotes it).
+  {
+    std::ofstream md(opt.out / "tradeoffs.md");
+    md << "| knob | setting | CPU s | N0 | E0 (MPa) | ν0 | φ (°) | ψ (°) | h (MPa) | ΔN0 | ΔE0 | Δν0 | Δφ | Δψ | Δh | note |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (auto const& r : rows) {
+      row const* ref = reference_of(r.st.knob);
+      char b[512];
+      auto const& c = r.c;
+      std::snprintf(b, sizeof b, "| %s | %s%s%s | %.1f | %.4f | %.2f | %.4f | %.2f | %.2f | %.4g |", r.st.knob.c_str(),
+                    r.st.reference ? "**" : "", r.st.label.c_str(), r.st.reference ? "**" : "", c.cpu, c.N0,
+                    c.E0 / 1e6, c.nu0, c.phi, c.psi, c.h / 1e6);
+      std::string line = b;
+      for (int k = 0; k < n_constants; ++k) {
+        bool const has = ref && r.st.knob != "seed" && !r.st.reference && r.failure.empty();
+        line += " " + (has ? readable_deviation(deviation(value_of(c, k), value_of(ref->c, k), k), k) : std::string()) +
+                " |";
+      }
+      std::string note = r.failure.empty() ? (c.unconverged ? std::to_string(c.unconverged) + " relaxation(s) at their cap" : "")
+                                           : "failed: " + r.failure;
+      std::replace(note.begin(), note.end(), '|', '/');
+      line += " " + note + " |";
+      for (std::size_t pos; (pos = line.find("nan")) != std::string::npos;) line.replace(pos, 3, "–");
+      md << line << '\n';
+    }
+  }
   // The preset's expected error from each knob, in readable units (the table scripts/report.sh puts in the report).
   {
     std::ofstream md(opt.out / "expected_error.md");
-    auto readable = [](double d, int k) {
-      char b[64];
-      if (!std::isfinite(d)) return std::string("n/a");
-      if (k == 2) std::snprintf(b, sizeof b, "%.2g", d);
-      else if (k == 3 || k == 4) std::snprintf(b, sizeof b, "%.2g°", 2 * std::asin(std::min(1.0, d / 2)) * 180 / pi);
-      else std::snprintf(b, sizeof b, "%.2g %%", 100 * d);
-      return std::string(b);
-    };
     md << "| knob | the preset's setting against | N0 | E0 | ν0 | φ | ψ | h | CPU of that setting / the preset's |\n"
        << "|---|---|---|---|---|---|---|---|---|\n";
+    // The numerical knobs are summed; the size row is a size effect plus sample variation (one seed), shown apart.
     double total[n_constants] = {};
+    std::string size_row, md_rows;
     for (auto const* knob : all_knobs) {
       row const* ref = reference_of(knob);
       row const* b = nullptr;
       for (auto const& r : rows)
         if (r.st.knob == knob && r.baseline && r.failure.empty()) b = &r;
       if (!ref || !b || ref->st.key() == b->st.key() || std::string(knob) == "seed") continue;
-      md << "| " << knob << " | " << ref->st.label << " |";
+      bool const size = std::string(knob) == "size";
+      std::ostringstream line;
+      line << "| " << (size ? "size (one seed: a size effect plus sample variation, not in the sum)" : knob) << " | "
+           << ref->st.label << " |";
       for (int k = 0; k < n_constants; ++k) {
         double const d = deviation(value_of(b->c, k), value_of(ref->c, k), k);
-        total[k] += d;
-        md << ' ' << readable(d, k) << " |";
+        if (!size) total[k] += d;
+        line << ' ' << readable_deviation(d, k) << " |";
       }
       char ratio[32];
       std::snprintf(ratio, sizeof ratio, "%.1f×", ref->c.cpu / b->c.cpu);
-      md << ' ' << ratio << " |\n";
+      line << ' ' << ratio << " |\n";
+      (size ? size_row : md_rows) += line.str();
     }
-    md << "| **sum** (an upper estimate: the knobs' errors need not add) | |";
-    for (int k = 0; k < n_constants; ++k) md << ' ' << readable(total[k], k) << " |";
-    md << " |\n| seed spread (one SD over " << (opt.smoke() ? 2 : 5) << " seeds) | |";
-    for (int k = 0; k < n_constants; ++k) md << ' ' << readable(spread[k], k) << " |";
+    md << md_rows << "| **sum of the numerical knobs** (an upper estimate: their errors need not add) | |";
+    for (int k = 0; k < n_constants; ++k) md << ' ' << readable_deviation(total[k], k) << " |";
+    md << " |\n" << size_row << "| seed spread (one SD over the " << spread_seeds << " seeds whose relaxations all converged) | |";
+    for (int k = 0; k < n_constants; ++k) md << ' ' << readable_deviation(spread[k], k) << " |";
     md << " |\n";
   }
   std::ofstream js(opt.out / "summary.json");
@@ -562,6 +621,7 @@ static int run_example(int argc, char** argv) {
   j.end_object();
   j.member("states", "E0, nu0, N0 at q = 0; phi, psi, h at q/p = 0.3; p = preset p")
       .member("deviation", "relative for N0, E0, h; absolute for nu0; 2 sin(|dtheta|/2) for phi, psi");
+  j.member("seed_spread_seeds", static_cast<unsigned long long>(spread_seeds));
   j.key("seed_spread").begin_object();
   for (int k = 0; k < n_constants; ++k) j.member(constant_names[k], spread[k]);
   j.end_object();

@@ -11,7 +11,7 @@ set datafile missing "nan"
 data = outdir."/tradeoffs.csv"
 spread_file = outdir."/tradeoffs_spread.csv"
 
-knobs = "dt integrator alpha4 relaxation directions size scalar"
+knobs = "dt integrator alpha4 relaxation directions size scalar roundoff"
 names = "N0 E0 nu0 phi psi h"
 titles = "'N0 (rel.)' 'E0 (rel.)' 'nu0 (abs.)' 'phi (unit vector)' 'psi (unit vector)' 'h (rel.)'"
 # Columns: 14 cpu_s; 23..28 the deviations of N0, E0, nu0, phi, psi, h.
