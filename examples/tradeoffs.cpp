@@ -11,7 +11,11 @@
 // Writes into --out: tradeoffs.csv and tradeoffs.md (one row per setting), tradeoffs_spread.csv (the seed spread), expected_error.md
 // (the baseline preset's deviation per knob: the table scripts/report.sh quotes) and summary.json (the same numbers,
 // exact); examples/figures/tradeoffs.gp draws tradeoffs.png.
-#define BOOST_GEOMETRY_NO_ROBUSTNESS  // the Boost.Geometry strategy, one of the knobs (geometry/boost_geometry_overlap.hpp)
+// The Boost.Geometry strategy is one of the knobs: it needs BOOST_GEOMETRY_NO_ROBUSTNESS in every translation unit of
+// the program (geometry/boost_geometry_overlap.hpp), and this program is one; Boost 1.74's area.hpp includes a
+// deprecated header that would print a #pragma message otherwise.
+#define BOOST_GEOMETRY_NO_ROBUSTNESS
+#define BOOST_ALLOW_DEPRECATED_HEADERS
 
 #include <algorithm>
 #include <chrono>
