@@ -564,22 +564,27 @@ static int run_example(int argc, char** argv) {
        << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (auto const& r : rows) {
       row const* ref = reference_of(r.st.knob);
-      char b[512];
+      auto num = [](double v, char const* spec) {  // a number of the table, "–" where there is none
+        char b[64];
+        if (!std::isfinite(v)) return std::string("–");
+        std::snprintf(b, sizeof b, spec, v);
+        return std::string(b);
+      };
       auto const& c = r.c;
-      std::snprintf(b, sizeof b, "| %s | %s%s%s | %.1f | %.4f | %.2f | %.4f | %.2f | %.2f | %.4g |", r.st.knob.c_str(),
-                    r.st.reference ? "**" : "", r.st.label.c_str(), r.st.reference ? "**" : "", c.cpu, c.N0,
-                    c.E0 / 1e6, c.nu0, c.phi, c.psi, c.h / 1e6);
-      std::string line = b;
+      std::string const mark = r.st.reference ? "**" : "";
+      std::string line = "| " + r.st.knob + " | " + mark + r.st.label + mark + " | " + num(c.cpu, "%.1f") + " | " +
+                         num(c.N0, "%.4f") + " | " + num(c.E0 / 1e6, "%.2f") + " | " + num(c.nu0, "%.4f") + " | " +
+                         num(c.phi, "%.2f") + " | " + num(c.psi, "%.2f") + " | " + num(c.h / 1e6, "%.4g") + " |";
       for (int k = 0; k < n_constants; ++k) {
         bool const has = ref && r.st.knob != "seed" && !r.st.reference && r.failure.empty();
         line += " " + (has ? readable_deviation(deviation(value_of(c, k), value_of(ref->c, k), k), k) : std::string()) +
                 " |";
       }
-      std::string note = r.failure.empty() ? (c.unconverged ? std::to_string(c.unconverged) + " relaxation(s) at their cap" : "")
-                                           : "failed: " + r.failure;
+      std::string note = !r.failure.empty() ? "failed: " + r.failure
+                         : c.unconverged    ? std::to_string(c.unconverged) + " relaxation(s) at their cap"
+                                            : "";
       std::replace(note.begin(), note.end(), '|', '/');
       line += " " + note + " |";
-      for (std::size_t pos; (pos = line.find("nan")) != std::string::npos;) line.replace(pos, 3, "–");
       md << line << '\n';
     }
   }
