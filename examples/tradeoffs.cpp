@@ -469,7 +469,7 @@ static int run_example(int argc, char** argv) {
                  "[%zu/%zu] %s %s (%s): %.1f cpu s, N0 %.4f, E0 %.4g MPa, nu0 %.4f, phi %.2f, psi %.2f, h %.4g MPa%s; "
                  "elapsed %.0f s\n",
                  k + 1, settings.size(), st.knob.c_str(), st.label.c_str(), how, c.cpu, c.N0, c.E0 / 1e6, c.nu0, c.phi,
-                 c.psi, c.h / 1e6, c.unconverged ? " (some relaxations at their cap)" : "", elapsed);
+                 c.psi, c.h / 1e6, c.unconverged ? " (some probes or preparations at a relaxation cap)" : "", elapsed);
   }
 
   // Deviations from each knob's reference, and the seed spread.
@@ -581,7 +581,7 @@ static int run_example(int argc, char** argv) {
                 " |";
       }
       std::string note = !r.failure.empty() ? "failed: " + r.failure
-                         : c.unconverged    ? std::to_string(c.unconverged) + " relaxation(s) at their cap"
+                         : c.unconverged    ? std::to_string(c.unconverged) + " of the probes and preparations at a relaxation cap"
                                             : "";
       std::replace(note.begin(), note.end(), '|', '/');
       line += " " + note + " |";
