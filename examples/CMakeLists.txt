@@ -110,4 +110,17 @@ if(EXISTS ${_polygrain_reproduce} AND POLYGRAIN_BASH AND POLYGRAIN_GNUPLOT)
            WORKING_DIRECTORY ${_polygrain_repository})
   set_tests_properties(reproduction.smoke_ensemble PROPERTIES
     ENVIRONMENT "POLYGRAIN_SKIP_SETUP=1;POLYGRAIN_REPORT_ALLOW_NONFINITE=1" TIMEOUT 900)
+  # The loading-time ladder's runner (scripts/alpha4_ladder.sh) at smoke fidelity on two states: rate_check per q/p,
+  # the figure and the table; it fails if a run, gnuplot or the table fails. The runner keeps finished states, so a
+  # fixture empties its folder first (else a second ctest run would only redraw).
+  add_test(NAME scripts.alpha4_ladder_clean
+           COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_CURRENT_BINARY_DIR}/alpha4-ladder)
+  set_tests_properties(scripts.alpha4_ladder_clean PROPERTIES FIXTURES_SETUP alpha4_ladder_root)
+  add_test(NAME scripts.alpha4_ladder
+           COMMAND ${POLYGRAIN_BASH} ${_polygrain_repository}/scripts/alpha4_ladder.sh
+                   --fidelity smoke --qp "0 0.4" --alpha4 10,20 --directions 6 --jobs 2
+                   --exe $<TARGET_FILE:rate_check> --root ${CMAKE_CURRENT_BINARY_DIR}/alpha4-ladder
+           WORKING_DIRECTORY ${_polygrain_repository})
+  set_tests_properties(scripts.alpha4_ladder PROPERTIES TIMEOUT 300 FIXTURES_REQUIRED alpha4_ladder_root
+    PASS_REGULAR_EXPRESSION "wrote .*alpha4_ladder.png and .*alpha4_ladder.md")
 endif()

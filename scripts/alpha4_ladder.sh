@@ -4,7 +4,8 @@
 # at --fidelity full for each q/p, on the α4 list, then one figure (examples/figures/alpha4_ladder.gp) and one
 # markdown table of every constant against α4 with the worst change against 2α4.
 #   bash scripts/alpha4_ladder.sh [--root DIR] [--qp "0 0.3 0.5"] [--alpha4 25,50,100,200,400,800]
-#                                 [--directions 12] [--exe PATH] [--jobs 2]
+#                                 [--directions 12] [--exe PATH] [--jobs 2] [--fidelity full]
+# (--fidelity smoke with a short list is the ctest scripts.alpha4_ladder: the plumbing, in seconds.)
 # A q/p whose DIR/qp<X>/summary.json exists is kept (rerun after an interruption: only the missing ones run).
 # --jobs runs that many q/p at once, each on one thread. About 25 CPU-minutes per q/p with the defaults.
 set -euo pipefail
@@ -16,6 +17,7 @@ alpha4=25,50,100,200,400,800
 directions=12
 exe=build/reproduce/examples/rate_check
 jobs=2
+fidelity=full
 while (($#)); do
   case "$1" in
     --root) root="$2"; shift ;;
@@ -24,6 +26,7 @@ while (($#)); do
     --directions) directions="$2"; shift ;;
     --exe) exe="$2"; shift ;;
     --jobs) jobs="$2"; shift ;;
+    --fidelity) fidelity="$2"; shift ;;
     *) echo "alpha4_ladder.sh: unknown option '$1'" >&2; exit 2 ;;
   esac
   shift
@@ -35,7 +38,7 @@ run_one() {
   [[ -f "$dir/summary.json" ]] && { echo "alpha4_ladder: q/p = $qp kept from an earlier run ($dir)" >&2; return 0; }
   mkdir -p "$dir"
   echo "alpha4_ladder: q/p = $qp into $dir (log: $dir/log.txt)" >&2
-  "$exe" --fidelity full --qp "$qp" --alpha4 "$alpha4" --directions "$directions" --threads 1 --out "$dir" \
+  "$exe" --fidelity "$fidelity" --qp "$qp" --alpha4 "$alpha4" --directions "$directions" --threads 1 --out "$dir" \
     >"$dir/log.txt" 2>&1 || { echo "alpha4_ladder: q/p = $qp FAILED (see $dir/log.txt)" >&2; return 1; }
 }
 
