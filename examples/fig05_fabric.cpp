@@ -141,7 +141,8 @@ static int run_example(int argc, char** argv) {
                         a1_slope.slope > 0, "grows", "> 0"),
       comparison::holds("fabric.a1_noise_below_limit", "a1 ~ 0 below our isotropy limit: max |a1|/SE",
                         max_a1_sigma_below, max_a1_sigma_below < 2, "a1 ~ 0", "< 2 standard errors")
-          .as(row_class::project_rule, "2 SE is our criterion for a1 ~ 0"),
+          .as(row_class::project_rule, "2 SE is our criterion for a1 ~ 0")
+          .needs_state(std::isfinite(max_a1_sigma_below), "no relaxed state with 0 < q/p below our isotropy limit"),
       comparison::holds("fabric.a2_needed", "a2 needed: |a2|/SE at the highest relaxed q/p", a2_sigma_top,
                         a2_sigma_top > 2, "a2 needed for an accurate fit", "> 2 standard errors")
           .as(row_class::project_rule, "2 SE is our criterion for 'needed'"),
