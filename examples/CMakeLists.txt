@@ -59,6 +59,13 @@ foreach(src IN LISTS polygrain_examples)
            COMMAND ${name} --fidelity smoke --out ${CMAKE_CURRENT_BINARY_DIR}/example-out/${name})
 endforeach()
 
+# tradeoffs reuses the runs cached in its output folder; its smoke test starts from an empty one, so that a second
+# ctest run measures again instead of only re-reading.
+add_test(NAME example.tradeoffs_clean
+         COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_CURRENT_BINARY_DIR}/example-out/tradeoffs)
+set_tests_properties(example.tradeoffs_clean PROPERTIES FIXTURES_SETUP tradeoffs_out)
+set_tests_properties(example.tradeoffs PROPERTIES FIXTURES_REQUIRED tradeoffs_out)
+
 # campaign_runner runs the state grid under mpiexec too when polygrain::mpi is there (docs/cluster.md).
 if(TARGET polygrain::mpi)
   target_link_libraries(campaign_runner PRIVATE polygrain::mpi)

@@ -459,9 +459,7 @@ static int run_example(int argc, char** argv) {
         r.st.directions = c.directions;
         r.st.reference = false;
       }
-      r.baseline = r.st.lattice == base.lattice && r.st.dt == base.dt && !r.st.gear5 && r.st.alpha4 == base.alpha4 &&
-                   r.st.tolerance == 1 && r.st.directions == base.directions && !r.st.single && !r.st.boost &&
-                   r.st.seed == base.seed && !r.st.centred;
+      r.baseline = r.st.key() == base.key();
       rows.push_back(r);
     }
     auto const& c = o.entries.front();
@@ -478,6 +476,20 @@ static int run_example(int argc, char** argv) {
       if (r.st.knob == knob && r.st.reference && r.failure.empty()) return &r;
     return nullptr;
   };
+  // Per knob, its reference and the baseline's own row, where they differ (seed has no reference).
+  struct knob_pair {
+    char const* knob;
+    row const* reference;
+    row const* baseline;
+  };
+  std::vector<knob_pair> pairs;
+  for (auto const* knob : all_knobs) {
+    row const* ref = reference_of(knob);
+    row const* b = nullptr;
+    for (auto const& r : rows)
+      if (r.st.knob == knob && r.baseline && r.failure.empty()) b = &r;
+    if (ref && b && ref->st.key() != b->st.key() && std::string(knob) != "seed") pairs.push_back({knob, ref, b});
+  }
   double spread[n_constants];
   std::size_t spread_seeds = 0;
   for (auto const& r : rows)
@@ -596,12 +608,7 @@ static int run_example(int argc, char** argv) {
     // The numerical knobs are summed; the size row is a size effect plus sample variation (one seed), shown apart.
     double total[n_constants] = {};
     std::string size_row, md_rows;
-    for (auto const* knob : all_knobs) {
-      row const* ref = reference_of(knob);
-      row const* b = nullptr;
-      for (auto const& r : rows)
-        if (r.st.knob == knob && r.baseline && r.failure.empty()) b = &r;
-      if (!ref || !b || ref->st.key() == b->st.key() || std::string(knob) == "seed") continue;
+    for (auto const& [knob, ref, b] : pairs) {
       bool const size = std::string(knob) == "size";
       std::ostringstream line;
       line << "| " << (size ? "size (one seed: a size effect plus sample variation, not in the sum)" : knob) << " | "
@@ -637,12 +644,7 @@ static int run_example(int argc, char** argv) {
   // The baseline's deviation from each knob's reference: the expected error of the preset from that knob.
   j.key("baseline_deviation").begin_object();
   bool all_finite = true;
-  for (auto const* knob : all_knobs) {
-    row const* ref = reference_of(knob);
-    row const* b = nullptr;
-    for (auto const& r : rows)
-      if (r.st.knob == knob && r.baseline && r.failure.empty()) b = &r;
-    if (!ref || !b || ref == b || ref->st.key() == b->st.key() || std::string(knob) == "seed") continue;
+  for (auto const& [knob, ref, b] : pairs) {
     j.key(knob).begin_object();
     j.member("reference", ref->st.label).member("cpu_ratio_reference_to_baseline", ref->c.cpu / b->c.cpu);
     for (int k = 0; k < n_constants; ++k) {
