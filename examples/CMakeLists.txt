@@ -65,6 +65,26 @@ add_test(NAME example.tradeoffs_clean
          COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_CURRENT_BINARY_DIR}/example-out/tradeoffs)
 set_tests_properties(example.tradeoffs_clean PROPERTIES FIXTURES_SETUP tradeoffs_out)
 set_tests_properties(example.tradeoffs PROPERTIES FIXTURES_REQUIRED tradeoffs_out)
+# --lattice N (every laboratory example): the preset's sample with another side, written into summary.json; a side
+# the tessellation cannot have is refused with the option named.
+add_test(NAME example.cli_lattice
+         COMMAND biaxial_calibration --fidelity smoke --lattice 4 --out ${CMAKE_CURRENT_BINARY_DIR}/example-out/cli-lattice)
+set_tests_properties(example.cli_lattice PROPERTIES PASS_REGULAR_EXPRESSION "biaxial_calibration \\(smoke, 4x4,")
+add_test(NAME example.cli_lattice_refused
+         COMMAND biaxial_calibration --fidelity smoke --lattice 2 --out ${CMAKE_CURRENT_BINARY_DIR}/example-out/cli-lattice)
+set_tests_properties(example.cli_lattice_refused PROPERTIES WILL_FAIL TRUE)
+add_test(NAME example.cli_lattice_refused_names_it
+         COMMAND biaxial_calibration --fidelity smoke --lattice 2 --out ${CMAKE_CURRENT_BINARY_DIR}/example-out/cli-lattice)
+set_tests_properties(example.cli_lattice_refused_names_it PROPERTIES
+  PASS_REGULAR_EXPRESSION "--lattice expects a side of 3 to 400 polygons, got 2")
+
+# size_study caches its runs the same way: its smoke test starts from an empty folder, and a second test reruns it
+# there, requiring every run read back from the cache, the same table byte for byte, and the figure drawn
+# (tests/examples/check_size_study.sh, beside this folder in polygrain's repository).
+add_test(NAME example.size_study_clean
+         COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_CURRENT_BINARY_DIR}/example-out/size_study)
+set_tests_properties(example.size_study_clean PROPERTIES FIXTURES_SETUP size_study_out)
+set_tests_properties(example.size_study PROPERTIES FIXTURES_REQUIRED size_study_out FIXTURES_SETUP size_study_run)
 
 # campaign_runner runs the state grid under mpiexec too when polygrain::mpi is there (docs/cluster.md).
 if(TARGET polygrain::mpi)
@@ -90,6 +110,15 @@ if(EXISTS ${_polygrain_check_executors} AND POLYGRAIN_EXAMPLES_BASH)
   else()
     message(STATUS "polygrain examples: MPI not found: the test campaign.mpi is skipped")
   endif()
+endif()
+
+# The size study resumed from its cache (see example.size_study_clean above).
+set(_polygrain_check_size_study ${_polygrain_repository_root}/tests/examples/check_size_study.sh)
+if(EXISTS ${_polygrain_check_size_study} AND POLYGRAIN_EXAMPLES_BASH)
+  add_test(NAME example.size_study_resumes
+           COMMAND ${POLYGRAIN_EXAMPLES_BASH} ${_polygrain_check_size_study} $<TARGET_FILE:size_study>
+                   ${CMAKE_CURRENT_BINARY_DIR}/example-out/size_study ${CMAKE_CURRENT_SOURCE_DIR}/figures/size_study.gp)
+  set_tests_properties(example.size_study_resumes PROPERTIES FIXTURES_REQUIRED size_study_run TIMEOUT 300)
 endif()
 
 # The reproduction runner on the tiny preset: every figure example at smoke fidelity through scripts/reproduce.sh

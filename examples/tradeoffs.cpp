@@ -34,6 +34,7 @@
 
 #include "common/example_cli.hpp"
 #include "common/lab_presets.hpp"
+#include "common/probed_state.hpp"
 #include "polygrain/analysis/fabric.hpp"
 #include "polygrain/analysis/state_elasticity.hpp"
 #include "polygrain/analysis/state_flow_rule.hpp"
@@ -97,8 +98,6 @@ struct run_outcome {
   std::string failure;             ///< why the run stopped (a numerical_error of the model), "" when it ran
 };
 
-double cpu_seconds() { return double(std::clock()) / CLOCKS_PER_SEC; }
-
 template <class S>
 protocol::protocol_parameters<S> convert(protocol::protocol_parameters<double> const& d) {
   protocol::protocol_parameters<S> p;
@@ -136,17 +135,8 @@ auto make_simulation(polygrain::geometry::sample<S> const& smp, protocol::protoc
   }
 }
 
-/// One state prepared and probed: its probes, its coordination, its cost.
-template <class S>
-struct state_run {
-  std::vector<protocol::probe_result<S>> probes;
-  std::vector<double> probe_steps;  ///< per probe
-  double N = nan_, prep_cpu = 0, probe_cpu = 0, prep_steps = 0;
-  bool prep_relaxed = true;
-};
-
 template <class S, class Integrator, class Overlap>
-state_run<S> run_state(setting const& st, examples::lab_preset const& preset, double qp, unsigned threads) {
+examples::probed_state<S> run_state(setting const& st, examples::lab_preset const& preset, double qp, unsigned threads) {
   auto prm = convert<S>(preset.protocol);
   auto smp = polygrain::geometry::build_sample(
       polygrain::geometry::voronoi_tessellation<S>(st.lattice, st.lattice, prm.material.ell, st.seed));
@@ -158,37 +148,22 @@ state_run<S> run_state(setting const& st, examples::lab_preset const& preset, do
       poly = polygrain::geometry::polygon<S>(w.data(), w.size());
     }
   }
-  state_run<S> r;
-  S const p = S(preset.pressure), q = S(qp) * p;
-  double c0 = cpu_seconds();
+  S const p = S(preset.pressure);
+  double const c0 = examples::process_cpu_seconds();
   auto sim = make_simulation<S, Integrator, Overlap>(smp, prm);
-  protocol::preparation_report<S> rep;
-  try {
-    rep = protocol::prepare_state(sim, p, q, prm);
-  } catch (polygrain::numerical_error const& e) {  // where it stopped is part of the finding
-    throw polygrain::numerical_error(std::string(e.what()) + " (preparing q/p = " + std::to_string(qp) + ", at step " +
-                                     std::to_string(sim.step_count()) + ")");
-  }
-  r.prep_cpu = cpu_seconds() - c0;
-  r.prep_steps = double(rep.steps);
-  r.prep_relaxed = rep.all_relaxed && rep.relaxation.converged;
-  r.N = double(analysis::fabric<S>::from_records(sim.contacts(), sim.boundary().on_contour(), S(1)).coordination());
-  c0 = cpu_seconds();
-  r.probes = protocol::run_probes(sim, protocol::reference_stress<S>{p + q, p - q},
-                                  protocol::probe_directions<S>(st.directions), S(preset.magnitude), prm,
-                                  protocol::probe_kind::bardet, threads);
-  r.probe_cpu = cpu_seconds() - c0;
-  for (auto const& pr : r.probes) r.probe_steps.push_back(double(pr.steps));
+  double const build = examples::process_cpu_seconds() - c0;  // the simulation's construction counts as preparation
+  auto r = examples::prepare_and_probe(sim, p, S(qp) * p, prm, st.directions, S(preset.magnitude), threads);
+  r.prep_cpu += build;
   return r;
 }
 
 /// The constants from every `stride`-th probe of both states (stride 1: all of them). The cost of the probes left
 /// out is removed in proportion to their steps.
 template <class S>
-constants analyse(state_run<S> const& iso, state_run<S> const& shear, std::size_t stride) {
+constants analyse(examples::probed_state<S> const& iso, examples::probed_state<S> const& shear, std::size_t stride) {
   constants c;
   double cpu = iso.prep_cpu + shear.prep_cpu, steps = iso.prep_steps + shear.prep_steps;
-  auto subset = [&](state_run<S> const& s) {
+  auto subset = [&](examples::probed_state<S> const& s) {
     std::vector<protocol::probe_result<S>> out;
     double used = 0, all = 0;
     for (std::size_t k = 0; k < s.probes.size(); ++k) {

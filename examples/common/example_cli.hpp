@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The command line shared by every figure example: --fidelity smoke|quick|full|paper, --seed N, --threads N,
-// --out DIR. smoke is the tiny preset the ctest smoke tests run (every code path, numbers not meaningful); full and
+// --out DIR, --lattice N. smoke is the tiny preset the ctest smoke tests run (every code path, numbers not meaningful); full and
 // paper share the paper's sample size (20×20) and grid, full with the loading time rate_check supports at that
 // size, paper with the literal α4 = 10⁴ (docs/reproduction.md, "Presets").
 // Unknown options and bad values stop the program with a message naming them (exit code 2).
@@ -22,6 +22,9 @@ struct example_options {
   unsigned long long seed = 1;
   unsigned threads = 1;
   std::filesystem::path out;  ///< output folder, created if missing
+  /// The sample's side in polygrains (N×N Voronoi cells), overriding the preset's; 0: the preset's. The size
+  /// study's knob (docs/reproduction.md, "Sample size"): a run at another size keeps every other setting of its preset.
+  int lattice = 0;
   bool paper() const { return fidelity == "paper"; }
   bool smoke() const { return fidelity == "smoke"; }
   /// The paper's scale (20×20 samples, 36 directions, finer steps): full and paper.
@@ -30,7 +33,7 @@ struct example_options {
 
 [[noreturn]] inline void usage_error(char const* program, std::string const& what) {
   std::cerr << program << ": " << what << "\nusage: " << program
-            << " [--fidelity smoke|quick|full|paper] [--seed N] [--threads N] [--out DIR]\n";
+            << " [--fidelity smoke|quick|full|paper] [--seed N] [--threads N] [--out DIR] [--lattice N]\n";
   std::exit(2);
 }
 
@@ -64,6 +67,11 @@ inline example_options parse_options(int argc, char** argv, std::string const& d
       if (o.threads == 0) usage_error(argv[0], "--threads expects at least 1");
     } else if (arg == "--out") {
       o.out = next();
+    } else if (arg == "--lattice") {
+      auto const n = number(next());
+      // Below 3×3 no polygon is interior (nothing to count); above 400×400 the tessellation alone needs gigabytes.
+      if (n < 3 || n > 400) usage_error(argv[0], "--lattice expects a side of 3 to 400 polygons, got " + std::to_string(n));
+      o.lattice = int(n);
     } else if (arg == "--help" || arg == "-h") {
       usage_error(argv[0], "help");
     } else {

@@ -96,6 +96,7 @@ inline lab_preset make_lab_preset(example_options const& opt) {
     p.protocol.relaxation.window = 20;
     p.protocol.relaxation.max_time = 2000;
   }
+  if (opt.lattice > 0) p.lattice = opt.lattice;
   return p;
 }
 

@@ -180,10 +180,11 @@ inline grid_state load_state(polygrain::campaign::campaign_results<double>::stat
 
 }  // namespace detail
 
-/// The campaign store of a run: <out>/../campaign-<fidelity>-seed<seed>, shared by the figure examples that the
-/// reproduction runner writes side by side into out/<name>, and by campaign_runner.
+/// The campaign store of a run: <out>/../campaign-<fidelity>-seed<seed> (…-L<N>-seed<seed> with --lattice N), shared
+/// by the figure examples that the reproduction runner writes side by side into out/<name>, and by campaign_runner.
 inline std::filesystem::path grid_cache(example_options const& opt) {
-  return opt.out.parent_path() / ("campaign-" + opt.fidelity + "-seed" + std::to_string(opt.seed));
+  std::string const size = opt.lattice > 0 ? "-L" + std::to_string(opt.lattice) : "";
+  return opt.out.parent_path() / ("campaign-" + opt.fidelity + size + "-seed" + std::to_string(opt.seed));
 }
 
 /// Where seed k of an ensemble writes what a single run writes to `out`: <out>/../seeds/seed<k>/<out's name>, the
