@@ -65,19 +65,6 @@ add_test(NAME example.tradeoffs_clean
          COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_CURRENT_BINARY_DIR}/example-out/tradeoffs)
 set_tests_properties(example.tradeoffs_clean PROPERTIES FIXTURES_SETUP tradeoffs_out)
 set_tests_properties(example.tradeoffs PROPERTIES FIXTURES_REQUIRED tradeoffs_out)
-# --lattice N (every laboratory example): the preset's sample with another side, written into summary.json; a side
-# the tessellation cannot have is refused with the option named.
-add_test(NAME example.cli_lattice
-         COMMAND biaxial_calibration --fidelity smoke --lattice 4 --out ${CMAKE_CURRENT_BINARY_DIR}/example-out/cli-lattice)
-set_tests_properties(example.cli_lattice PROPERTIES PASS_REGULAR_EXPRESSION "biaxial_calibration \\(smoke, 4x4,")
-add_test(NAME example.cli_lattice_refused
-         COMMAND biaxial_calibration --fidelity smoke --lattice 2 --out ${CMAKE_CURRENT_BINARY_DIR}/example-out/cli-lattice)
-set_tests_properties(example.cli_lattice_refused PROPERTIES WILL_FAIL TRUE)
-add_test(NAME example.cli_lattice_refused_names_it
-         COMMAND biaxial_calibration --fidelity smoke --lattice 2 --out ${CMAKE_CURRENT_BINARY_DIR}/example-out/cli-lattice)
-set_tests_properties(example.cli_lattice_refused_names_it PROPERTIES
-  PASS_REGULAR_EXPRESSION "--lattice expects a side of 3 to 400 polygons, got 2")
-
 # size_study caches its runs the same way: its smoke test starts from an empty folder, and a second test reruns it
 # there, requiring every run read back from the cache, the same table byte for byte, and the figure drawn
 # (tests/examples/check_size_study.sh, beside this folder in polygrain's repository).
@@ -120,6 +107,24 @@ if(EXISTS ${_polygrain_check_size_study} AND POLYGRAIN_EXAMPLES_BASH)
                    ${CMAKE_CURRENT_BINARY_DIR}/example-out/size_study ${CMAKE_CURRENT_SOURCE_DIR}/figures/size_study.gp)
   set_tests_properties(example.size_study_resumes PROPERTIES FIXTURES_REQUIRED size_study_run TIMEOUT 300)
 endif()
+
+# --lattice N (the laboratory examples): the preset's sample with another side, run and written into summary.json; a
+# side the tessellation cannot have, and --lattice given to an example whose sample is not the preset's, are refused
+# with the option named.
+if(POLYGRAIN_EXAMPLES_BASH)
+  add_test(NAME example.cli_lattice
+           COMMAND ${POLYGRAIN_EXAMPLES_BASH} -c
+                   "out=$(\"$0\" --fidelity smoke --lattice 4 --out \"$1\" 2>&1) && grep -q '(smoke, 4x4,' <<<\"$out\" && grep -q '\"lattice\":4' \"$1/summary.json\""
+                   $<TARGET_FILE:biaxial_calibration> ${CMAKE_CURRENT_BINARY_DIR}/example-out/cli-lattice)
+endif()
+add_test(NAME example.cli_lattice_refused_side
+         COMMAND biaxial_calibration --fidelity smoke --lattice 2 --out ${CMAKE_CURRENT_BINARY_DIR}/example-out/cli-lattice)
+set_tests_properties(example.cli_lattice_refused_side PROPERTIES
+  PASS_REGULAR_EXPRESSION "--lattice expects a side of 3 to 400 polygons, got 2")
+add_test(NAME example.cli_lattice_refused_elsewhere
+         COMMAND fig01_voronoi --fidelity smoke --lattice 8 --out ${CMAKE_CURRENT_BINARY_DIR}/example-out/cli-lattice)
+set_tests_properties(example.cli_lattice_refused_elsewhere PROPERTIES
+  PASS_REGULAR_EXPRESSION "--lattice is not an option of this example")
 
 # The reproduction runner on the tiny preset: every figure example at smoke fidelity through scripts/reproduce.sh
 # (gnuplot included) and scripts/report.sh, which fails if an example fails, draws no figure or writes no

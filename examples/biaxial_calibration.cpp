@@ -120,7 +120,7 @@ bool within(double v, double lo, double hi) { return std::isfinite(v) && v >= lo
 }  // namespace
 
 static int run_example(int argc, char** argv) {
-  auto const opt = examples::parse_options(argc, argv, "out/biaxial_calibration");
+  auto const opt = examples::parse_options(argc, argv, "out/biaxial_calibration", examples::lattice_option::accepted);
   auto const preset = examples::make_lab_preset(opt);
   auto const& prm = preset.protocol;
   // A step that misses the preset's cap is relaxed for up to `extension` more caps before it counts as failed:

@@ -94,7 +94,7 @@ int run_one(runner_options const& ro, examples::example_options const& opt);
 
 int run(int argc, char** argv) {
   auto const ro = take_runner_options(argc, argv);
-  auto const opt = examples::parse_options(argc, argv, "out/campaign_runner");
+  auto const opt = examples::parse_options(argc, argv, "out/campaign_runner", examples::lattice_option::accepted);
   if (ro.status && launched_by_mpiexec())
     throw polygrain::invalid_argument("campaign_runner: --status is a serial check; run it without mpiexec");
   bool const mpi = launched_by_mpiexec();

@@ -29,7 +29,7 @@ namespace protocol = polygrain::protocol;
 namespace analysis = polygrain::analysis;
 
 static int run_example(int argc, char** argv) {
-  auto const opt = examples::parse_options(argc, argv, "out/fig03_envelopes");
+  auto const opt = examples::parse_options(argc, argv, "out/fig03_envelopes", examples::lattice_option::accepted);
   auto const preset = examples::make_lab_preset(opt);
   auto const& prm = preset.protocol;
   double const sigma1 = 200e3, sigma3 = 120e3, p = (sigma1 + sigma3) / 2, q = (sigma1 - sigma3) / 2;

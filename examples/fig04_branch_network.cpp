@@ -116,7 +116,7 @@ void write_state(polygrain::io::json_writer& j, examples::grid_state const& s, f
 }  // namespace
 
 static int run_example(int argc, char** argv) {
-  auto const opt = examples::parse_options(argc, argv, "out/fig04_branch_network");
+  auto const opt = examples::parse_options(argc, argv, "out/fig04_branch_network", examples::lattice_option::accepted);
   auto const preset = examples::make_lab_preset(opt);
   auto const grid = examples::load_or_run_grid(preset, examples::grid_points(preset), opt);
 

@@ -32,7 +32,7 @@ constexpr double pi = 3.14159265358979323846;
 }  // namespace
 
 static int run_example(int argc, char** argv) {
-  auto const opt = examples::parse_options(argc, argv, "out/fig06_elastic_envelopes");
+  auto const opt = examples::parse_options(argc, argv, "out/fig06_elastic_envelopes", examples::lattice_option::accepted);
   auto const preset = examples::make_lab_preset(opt);
   auto const grid = examples::load_or_run_grid(preset, examples::grid_points(preset), opt);
   auto states = examples::elastic_states(grid, preset.pressure);

@@ -10,7 +10,7 @@
 #include "common/example_cli.hpp"
 
 static int run_example(int argc, char** argv) {
-  auto const opt = examples::parse_options(argc, argv, "out/fig07_young_modulus");
+  auto const opt = examples::parse_options(argc, argv, "out/fig07_young_modulus", examples::lattice_option::accepted);
   auto const st = examples::run_stiffness_study(opt);
   auto const& t = st.taylor;
   auto const& f = t.fits;

@@ -11,7 +11,7 @@
 #include "common/example_cli.hpp"
 
 static int run_example(int argc, char** argv) {
-  auto const opt = examples::parse_options(argc, argv, "out/fig08_poisson_ratio");
+  auto const opt = examples::parse_options(argc, argv, "out/fig08_poisson_ratio", examples::lattice_option::accepted);
   auto const st = examples::run_stiffness_study(opt);
   auto const& t = st.taylor;
   auto const& f = t.fits;

@@ -10,7 +10,7 @@
 #include "common/example_cli.hpp"
 
 static int run_example(int argc, char** argv) {
-  auto const opt = examples::parse_options(argc, argv, "out/fig09_anisotropy");
+  auto const opt = examples::parse_options(argc, argv, "out/fig09_anisotropy", examples::lattice_option::accepted);
   auto const st = examples::run_stiffness_study(opt);
   auto const& t = st.taylor;
   auto const& f = t.fits;

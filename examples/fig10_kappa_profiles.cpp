@@ -20,7 +20,7 @@
 #include "polygrain/io/json_writer.hpp"
 
 static int run(int argc, char** argv) {
-  auto const opt = examples::parse_options(argc, argv, "out/fig10_kappa_profiles");
+  auto const opt = examples::parse_options(argc, argv, "out/fig10_kappa_profiles", examples::lattice_option::accepted);
   auto const preset = examples::make_lab_preset(opt);
   auto const grid = examples::load_or_run_grid(preset, examples::grid_points(preset), opt);
   auto const all = examples::plastic_states(grid);

@@ -102,7 +102,7 @@ flow_fit fit_states(std::vector<examples::plastic_state const*> const& states, s
 }  // namespace
 
 static int run(int argc, char** argv) {
-  auto const opt = examples::parse_options(argc, argv, "out/fig11_flow_rule");
+  auto const opt = examples::parse_options(argc, argv, "out/fig11_flow_rule", examples::lattice_option::accepted);
   auto const preset = examples::make_lab_preset(opt);
   auto const grid = examples::load_or_run_grid(preset, examples::grid_points(preset), opt);
   auto const all = examples::plastic_states(grid);

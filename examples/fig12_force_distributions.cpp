@@ -61,7 +61,7 @@ struct panel {
 }  // namespace
 
 static int run_example(int argc, char** argv) {
-  auto const opt = examples::parse_options(argc, argv, "out/fig12_force_distributions");
+  auto const opt = examples::parse_options(argc, argv, "out/fig12_force_distributions", examples::lattice_option::accepted);
   auto const preset = examples::make_lab_preset(opt);
   auto const grid = examples::load_or_run_grid(preset, examples::grid_points(preset), opt);
   double const mu = preset.protocol.material.mu;

@@ -91,7 +91,7 @@ h_fit fit_h(std::vector<examples::plastic_state> const& states, std::string cons
 }  // namespace
 
 static int run(int argc, char** argv) {
-  auto const opt = examples::parse_options(argc, argv, "out/fig14_plastic_modulus");
+  auto const opt = examples::parse_options(argc, argv, "out/fig14_plastic_modulus", examples::lattice_option::accepted);
   auto const preset = examples::make_lab_preset(opt);
   auto const grid = examples::load_or_run_grid(preset, examples::grid_points(preset), opt);
   auto const states = examples::plastic_states(grid);

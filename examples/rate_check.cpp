@@ -309,7 +309,7 @@ static int run_example(int argc, char** argv) {
       rest.push_back(argv[i]);
     }
   }
-  auto const opt = examples::parse_options(int(rest.size()), rest.data(), "out/rate_check");
+  auto const opt = examples::parse_options(int(rest.size()), rest.data(), "out/rate_check", examples::lattice_option::accepted);
   auto preset = examples::make_lab_preset(opt);
   // At full fidelity the check of the preset's α4 probes 12 directions, a third of the preset's cost: from 12 to 36
   // directions E, ν, h change by ≤ 0.02 % and φ by 0.7° at quick fidelity (docs/tradeoffs.md), well inside the

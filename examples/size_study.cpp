@@ -1,19 +1,23 @@
 // SPDX-License-Identifier: MIT
 // size_study: the constants behind the paper's open questions against the sample's size, each with its spread over
-// seeds (docs/reproduction.md, "Sample size"). For every size N×N and seed, two states at the preset's p are prepared
-// and probed with the preset's protocol (only the side of the sample changes): q = 0 gives N0, E0, ν0, α0 and h, n_s
-// there; q/p = 0.3 (one lobe, inside the stable range of every size measured) gives φ, ψ, h and n_s. The two points
-// (n_s, h) give a two-state estimate of the hardening law h = h0 exp(−n_s/n0): the same law as Fig. 14's fit over the
-// whole grid, from two states only (its own definition, the same at every size: a size trend in it is a size effect).
+// seeds (docs/examples/size_study.md; results in docs/reproduction.md, "Sample size"). For every size N×N and seed, two
+// states at the preset's p are prepared and probed with the preset's protocol (only the side of the sample changes):
+// q = 0 gives N0, E0, ν0, α0 and h, n_s there; q/p = 0.3 (one lobe of plastic response) gives φ, ψ, h and n_s. The two
+// points (n_s, h) give a two-state estimate of the hardening law h = h0 exp(−n_s/n0): the law of Fig. 14's fit over
+// the whole grid, from two states only (its own definition, the same at every size: a size trend in it is a size
+// effect).
 //   size_study [--fidelity smoke|quick|full] [--threads N] [--out DIR] [--runs 10:5,20:3,40:1] [--directions N]
-// --runs lists size:seeds (seeds 1..seeds at that size); --directions (default 12: the trade study measured 12
-// against 36 directions at 0.7° in φ and 0.01 % in E0, docs/tradeoffs.md) the probes per state.
-// Every run is cached in <out>/runs/ (one file per size and seed, written atomically) and reused: a killed study
-// resumes, and a later call with more sizes or seeds only runs what is new. Writes into --out: size_study.csv (one row
-// per run), size_study_sizes.csv and size_study.md (mean ± SD per size over the runs at equilibrium) and
+// --runs lists size:seeds (seeds 1..seeds at that size, each size once); --directions (default 12: the trade study
+// measured 12 against 36 directions at 0.7° in φ and 0.01 % in E0, docs/tradeoffs.md; at most 6 at smoke) the probes
+// per state.
+// Every run is cached in <out>/runs/ (one file per size and seed, written atomically, with the protocol it ran) and
+// reused: a killed study resumes, and a later call with more sizes or seeds only runs what is new. Each state counts
+// in the means only when it is at equilibrium (no preparation or probe of it at its relaxation cap). Writes into
+// --out: size_study.csv (one row per run), size_study_sizes.csv and size_study.md (mean ± SD per size) and
 // summary.json; examples/figures/size_study.gp draws size_study.png.
 #include <algorithm>
 #include <chrono>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -42,15 +46,25 @@ namespace {
 constexpr double nan_ = std::numeric_limits<double>::quiet_NaN();
 constexpr double shear_qp = 0.3;
 
-/// The measured constants of one run, in the order of the columns (names, units as written).
-constexpr int n_values = 14;
-constexpr char const* value_names[n_values] = {"cpu_s", "unconverged", "N0",    "E0",   "nu0",      "alpha0",
-                                               "h_iso", "ns_iso",      "phi",   "psi",  "h",        "ns",
-                                               "h0_two_state", "n0_two_state"};
+/// The values of one run, in the order of the columns, with the state each belongs to: a state's values enter the
+/// means only when that state is at equilibrium (the two-state law needs both; the bookkeeping is kept for every run
+/// that ran).
+enum class of_state { bookkeeping, iso, shear, both };
+struct value_def {
+  char const* name;
+  of_state state;
+};
+constexpr int n_values = 15;
+constexpr value_def values[n_values] = {
+    {"cpu_s", of_state::bookkeeping}, {"unconverged_iso", of_state::bookkeeping},
+    {"unconverged_shear", of_state::bookkeeping}, {"N0", of_state::iso}, {"E0", of_state::iso},
+    {"nu0", of_state::iso}, {"alpha0", of_state::iso}, {"h_iso", of_state::iso}, {"ns_iso", of_state::iso},
+    {"phi", of_state::shear}, {"psi", of_state::shear}, {"h", of_state::shear}, {"ns", of_state::shear},
+    {"h0_two_state", of_state::both}, {"n0_two_state", of_state::both}};
 
 int value_index(char const* name) {
   for (int k = 0; k < n_values; ++k)
-    if (std::string(value_names[k]) == name) return k;
+    if (std::string(values[k].name) == name) return k;
   throw std::logic_error(std::string("size_study: no value ") + name);
 }
 
@@ -66,8 +80,19 @@ struct run_result {
   run_result() { std::fill(std::begin(v), std::end(v), nan_); }
   double& operator[](char const* name) { return v[value_index(name)]; }
   double operator[](char const* name) const { return v[value_index(name)]; }
-  /// At equilibrium: it ran, and no preparation or probe hit its relaxation cap (only these enter the means).
-  bool equilibrium() const { return failure.empty() && (*this)["unconverged"] == 0; }
+  /// The q = 0 (resp. q/p = 0.3) state at equilibrium: the run ran and no preparation or probe of that state hit its
+  /// relaxation cap.
+  bool iso_equilibrium() const { return failure.empty() && (*this)["unconverged_iso"] == 0; }
+  bool shear_equilibrium() const { return failure.empty() && (*this)["unconverged_shear"] == 0; }
+  bool counts(of_state st) const {
+    switch (st) {
+      case of_state::bookkeeping: return failure.empty();
+      case of_state::iso: return iso_equilibrium();
+      case of_state::shear: return shear_equilibrium();
+      case of_state::both: return iso_equilibrium() && shear_equilibrium();
+    }
+    return false;
+  }
 };
 
 /// h = h0 exp(−n_s/n0) through two points (n_s, h); NaN unless h falls as n_s grows.
@@ -95,11 +120,14 @@ run_result run_one(run_key const& at, examples::lab_preset preset, std::size_t d
     };
     auto const iso = state(0.0);
     auto const shear = state(shear_qp);
-    double unconverged = (iso.prep_relaxed ? 0 : 1) + (shear.prep_relaxed ? 0 : 1);
-    for (auto const* s : {&iso, &shear})
-      for (auto const& pr : s->probes) unconverged += pr.converged() ? 0 : 1;
+    auto unconverged = [](examples::probed_state<double> const& s) {
+      double n = s.prep_relaxed ? 0 : 1;
+      for (auto const& pr : s.probes) n += pr.converged() ? 0 : 1;
+      return n;
+    };
     r["cpu_s"] = iso.prep_cpu + iso.probe_cpu + shear.prep_cpu + shear.probe_cpu;
-    r["unconverged"] = unconverged;
+    r["unconverged_iso"] = unconverged(iso);
+    r["unconverged_shear"] = unconverged(shear);
     r["N0"] = iso.N;
     auto const el = analysis::elasticity_of(iso.probes);
     r["E0"] = el.E();
@@ -124,77 +152,117 @@ run_result run_one(run_key const& at, examples::lab_preset preset, std::size_t d
   return r;
 }
 
-// The cache: one text file per run, the values in hexfloat (exact), written to a temporary name and renamed.
-constexpr char const* cache_magic = "polygrain-size-study-run 1";
+// The cache: one text file per run, the values in hexfloat (exact), written to a temporary name and renamed. The
+// "protocol" line is everything the run depends on (the preset with the run's size and seed, the directions, the
+// sheared state): a file from another protocol is not reused.
+constexpr char const* cache_magic = "polygrain-size-study-run 2";
 
-std::string cache_key(run_key const& at, examples::lab_preset const& preset, std::size_t directions) {
-  char b[160];
-  std::snprintf(b, sizeof b, "L%d_s%llu_%s_a%g_d%zu_p%g", at.lattice, at.seed, preset.fidelity.c_str(),
-                preset.protocol.alpha4, directions, preset.pressure);
-  return b;
+std::string file_name(run_key const& at) {
+  return "L" + std::to_string(at.lattice) + "_s" + std::to_string(at.seed) + ".txt";
 }
 
-void write_cache(fs::path const& file, std::string const& key, run_result const& r) {
+std::string protocol_line(run_key const& at, examples::lab_preset preset, std::size_t directions) {
+  preset.lattice = at.lattice;
+  preset.seed = at.seed;
+  preset.directions = directions;
+  std::ostringstream os;
+  polygrain::io::json_writer j(os);
+  j.begin_object();
+  preset.write(j);
+  j.member("shear_q_over_p", shear_qp).end_object();
+  std::string line = os.str();
+  line.erase(std::remove(line.begin(), line.end(), '\n'), line.end());
+  return line;
+}
+
+void write_cache(fs::path const& file, std::string const& protocol, run_result const& r) {
   fs::path const tmp = file.string() + ".tmp";
   {
     std::ofstream f(tmp);
-    f << cache_magic << '\n' << "key " << key << '\n';
+    f << cache_magic << '\n' << "protocol " << protocol << '\n';
     for (int k = 0; k < n_values; ++k) {
       char b[96];
-      std::snprintf(b, sizeof b, "%s %a\n", value_names[k], r.v[k]);
+      std::snprintf(b, sizeof b, "%s %a\n", values[k].name, r.v[k]);
       f << b;
     }
-    if (!r.failure.empty()) f << "failure " << r.failure << '\n';
+    std::string failure = r.failure;  // one line
+    std::replace(failure.begin(), failure.end(), '\n', ' ');
+    f << "failure " << failure << '\n' << "end\n";
+    f.close();
     if (!f) throw polygrain::io_error("size_study: cannot write '" + tmp.string() + "'");
   }
   fs::rename(tmp, file);
 }
 
-/// The cached run of `key`, or false when there is none (a damaged or foreign file is reported and recomputed).
-bool read_cache(fs::path const& file, std::string const& key, run_result& r) {
+/// The cached run, or false when there is none. A file that is damaged, truncated or of another protocol is
+/// reported by name and recomputed.
+bool read_cache(fs::path const& file, std::string const& protocol, run_result& r) {
   std::ifstream f(file);
   if (!f) return false;
   std::string line;
-  bool ok = std::getline(f, line) && line == cache_magic && std::getline(f, line) && line == "key " + key;
-  int seen = 0;
-  for (int k = 0; ok && k < n_values; ++k) {
-    std::string name, value;
-    ok = std::getline(f, line) && (std::istringstream(line) >> name >> value) && name == value_names[k];
-    if (ok) r.v[k] = std::strtod(value.c_str(), nullptr), ++seen;
+  bool ok = std::getline(f, line) && line == cache_magic && std::getline(f, line);
+  if (ok && line != "protocol " + protocol) {
+    std::fprintf(stderr, "size_study: '%s' is a run of another protocol (recomputed)\n", file.string().c_str());
+    return false;
   }
-  if (ok && std::getline(f, line) && line.rfind("failure ", 0) == 0) r.failure = line.substr(8);
-  if (!ok || seen != n_values) {
+  for (int k = 0; ok && k < n_values; ++k) {
+    std::string name, value, extra;
+    std::istringstream ls;
+    ok = bool(std::getline(f, line));
+    if (!ok) break;
+    ls.str(line);
+    ok = (ls >> name >> value) && !(ls >> extra) && name == values[k].name;
+    if (!ok) break;
+    char* end = nullptr;
+    r.v[k] = std::strtod(value.c_str(), &end);
+    ok = end != value.c_str() && *end == '\0';
+  }
+  ok = ok && std::getline(f, line) && line.rfind("failure ", 0) == 0;
+  if (ok) r.failure = line.substr(8);
+  ok = ok && std::getline(f, line) && line == "end" && !std::getline(f, line);
+  if (!ok) {
     std::fprintf(stderr, "size_study: ignoring the damaged or foreign cache file '%s' (recomputed)\n",
                  file.string().c_str());
+    r = run_result{};
     return false;
   }
   return true;
 }
 
-/// "10:5,20:3" → (10, seeds 1..5), (20, seeds 1..3).
+/// "10:5,20:3" → (10, seeds 1..5), (20, seeds 1..3). Each size once.
 std::vector<run_key> parse_runs(char const* program, std::string const& text) {
   std::vector<run_key> runs;
+  std::vector<long> sizes;
   std::stringstream ss(text);
   std::string item;
+  auto integer = [](std::string const& t, long& v) {
+    char* end = nullptr;
+    if (t.empty() || !std::isdigit(static_cast<unsigned char>(t[0]))) return false;
+    v = std::strtol(t.c_str(), &end, 10);
+    return *end == '\0';
+  };
   while (std::getline(ss, item, ',')) {
     auto const colon = item.find(':');
-    char* end = nullptr;
-    long const n = colon == std::string::npos ? 0 : std::strtol(item.c_str(), &end, 10);
-    long const seeds = colon == std::string::npos ? 0 : std::strtol(item.c_str() + colon + 1, nullptr, 10);
-    if (colon == std::string::npos || end != item.c_str() + colon || n < 3 || n > 400 || seeds < 1 || seeds > 1000)
+    long n = 0, seeds = 0;
+    bool const ok = colon != std::string::npos && integer(item.substr(0, colon), n) &&
+                    integer(item.substr(colon + 1), seeds) && n >= 3 && n <= 400 && seeds >= 1 && seeds <= 1000;
+    if (!ok)
       examples::usage_error(program, "--runs expects size:seeds[,size:seeds...] with sizes 3 to 400 and 1 to 1000 "
                                      "seeds, got '" + item + "'");
+    if (std::find(sizes.begin(), sizes.end(), n) != sizes.end())
+      examples::usage_error(program, "--runs lists the size " + std::to_string(n) + " twice");
+    sizes.push_back(n);
     for (long s = 1; s <= seeds; ++s) runs.push_back({int(n), static_cast<unsigned long long>(s)});
   }
-  if (runs.empty()) examples::usage_error(program, "--runs lists no run");
+  if (runs.empty() || text.back() == ',') examples::usage_error(program, "--runs lists no run or ends with ','");
   return runs;
 }
 
 struct size_summary {
   int lattice = 0;
-  std::size_t runs = 0, counted = 0;
-  double mean[n_values], sd[n_values];
-  std::size_t n[n_values];
+  std::size_t runs = 0, iso_counted = 0, shear_counted = 0;  ///< runs; states at equilibrium
+  double mean[n_values], sd[n_values];                        ///< sample mean and SD (n − 1) of the counted values
+  std::size_t n[n_values];                                    ///< how many values each mean is of
 };
 
 std::vector<size_summary> summarise(std::vector<run_result> const& results) {
@@ -206,16 +274,12 @@ std::vector<size_summary> summarise(std::vector<run_result> const& results) {
   for (int L : sizes) {
     size_summary s;
     s.lattice = L;
+    for (auto const& r : results)
+      if (r.at.lattice == L) ++s.runs, s.iso_counted += r.iso_equilibrium(), s.shear_counted += r.shear_equilibrium();
     for (int k = 0; k < n_values; ++k) {
       std::vector<double> v;
-      for (auto const& r : results) {
-        if (r.at.lattice != L) continue;
-        if (k == 0) ++s.runs, s.counted += r.equilibrium() ? 1 : 0;
-        // Equilibrium states only; the cost and the count of unconverged relaxations are over every run that ran.
-        bool const bookkeeping = k == value_index("cpu_s") || k == value_index("unconverged");
-        bool const use = bookkeeping ? r.failure.empty() : r.equilibrium();
-        if (use && std::isfinite(r.v[k])) v.push_back(r.v[k]);
-      }
+      for (auto const& r : results)
+        if (r.at.lattice == L && r.counts(values[k].state) && std::isfinite(r.v[k])) v.push_back(r.v[k]);
       double m = 0, s2 = 0;
       for (double x : v) m += x;
       m = v.empty() ? nan_ : m / double(v.size());
@@ -238,17 +302,20 @@ std::string num(double v, char const* spec) {
 
 int run_example(int argc, char** argv) {
   std::string runs_text;
+  bool runs_given = false;
   std::size_t directions = 12;
   std::vector<char*> rest{argv[0]};
   for (int i = 1; i < argc; ++i) {
     std::string const a = argv[i];
+    if (a == "--seed") examples::usage_error(argv[0], "size_study sets the seeds itself: use --runs size:seeds");
     if ((a == "--runs" || a == "--directions") && i + 1 >= argc) examples::usage_error(argv[0], a + " needs a value");
     if (a == "--runs") {
       runs_text = argv[++i];
+      runs_given = true;
     } else if (a == "--directions") {
       char* end = nullptr;
       long const d = std::strtol(argv[++i], &end, 10);
-      if (*end != '\0' || d < 5 || d > 360)
+      if (end == argv[i] || *end != '\0' || d < 5 || d > 360)
         examples::usage_error(argv[0], std::string("--directions expects 5 to 360 (the Fourier fits need >= 5), got '") +
                                            argv[i] + "'");
       directions = std::size_t(d);
@@ -256,12 +323,14 @@ int run_example(int argc, char** argv) {
       rest.push_back(argv[i]);
     }
   }
+  // --lattice is refused by parse_options: the sizes come from --runs.
   auto const opt = examples::parse_options(int(rest.size()), rest.data(), "out/size_study");
   if (opt.paper()) examples::usage_error(argv[0], "size_study runs at smoke, quick or full (paper: days per run)");
-  if (opt.lattice > 0) examples::usage_error(argv[0], "size_study sets the size itself: use --runs size:seeds");
-  auto const preset = examples::make_lab_preset(opt);
-  if (runs_text.empty()) runs_text = opt.smoke() ? "4:2,5:1" : "10:3,20:3";
-  if (opt.smoke()) directions = std::min<std::size_t>(directions, 6);
+  auto preset = examples::make_lab_preset(opt);
+  if (!runs_given) runs_text = opt.smoke() ? "4:2,5:1" : "10:3,20:3";
+  if (runs_text.empty()) examples::usage_error(argv[0], "--runs is empty");
+  if (opt.smoke()) directions = std::min<std::size_t>(directions, 6);  // seconds: the ctest smoke run
+  preset.directions = directions;
   auto const runs = parse_runs(argv[0], runs_text);
 
   fs::create_directories(opt.out / "runs");
@@ -272,17 +341,17 @@ int run_example(int argc, char** argv) {
   std::vector<run_result> results;
   for (std::size_t k = 0; k < runs.size(); ++k) {
     auto const& at = runs[k];
-    std::string const key = cache_key(at, preset, directions);
-    fs::path const file = opt.out / "runs" / (key + ".txt");
+    std::string const protocol = protocol_line(at, preset, directions);
+    fs::path const file = opt.out / "runs" / file_name(at);
     run_result r;
-    r.at = at;
     char const* how = "cached";
-    if (!read_cache(file, key, r)) {
+    if (!read_cache(file, protocol, r)) {
       how = "ran";
       std::fprintf(stderr, "[%zu/%zu] %dx%d seed %llu: running\n", k + 1, runs.size(), at.lattice, at.lattice, at.seed);
       r = run_one(at, preset, directions, opt.threads);
-      write_cache(file, key, r);
+      write_cache(file, protocol, r);
     }
+    r.at = at;
     double const elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     if (!r.failure.empty())
       std::fprintf(stderr, "[%zu/%zu] %dx%d seed %llu (%s): FAILED: %s; elapsed %.0f s\n", k + 1, runs.size(),
@@ -290,10 +359,11 @@ int run_example(int argc, char** argv) {
     else
       std::fprintf(stderr,
                    "[%zu/%zu] %dx%d seed %llu (%s): %.0f cpu s, N0 %.4f, E0 %.4g MPa, nu0 %.4f, alpha0 %.4f, phi %.1f, "
-                   "psi %.1f, h %.4g MPa, h(q=0) %.4g MPa%s; elapsed %.0f s\n",
+                   "psi %.1f, h %.4g MPa, h(q=0) %.4g MPa%s%s; elapsed %.0f s\n",
                    k + 1, runs.size(), at.lattice, at.lattice, at.seed, how, r["cpu_s"], r["N0"], r["E0"] / 1e6,
                    r["nu0"], r["alpha0"], r["phi"], r["psi"], r["h"] / 1e6, r["h_iso"] / 1e6,
-                   r.equilibrium() ? "" : " (not at equilibrium: listed, not in the means)", elapsed);
+                   r.iso_equilibrium() ? "" : " (q = 0 not at equilibrium: listed, not in the means)",
+                   r.shear_equilibrium() ? "" : " (q/p = 0.3 not at equilibrium: listed, not in the means)", elapsed);
     results.push_back(r);
   }
   auto const sizes = summarise(results);
@@ -305,11 +375,11 @@ int run_example(int argc, char** argv) {
   };
   {
     std::ofstream csv(opt.out / "size_study.csv");
-    csv << "lattice,seed,equilibrium";
-    for (auto n : value_names) csv << ',' << n;
+    csv << "lattice,seed,iso_equilibrium,shear_equilibrium";
+    for (auto const& d : values) csv << ',' << d.name;
     csv << ",failure\n";
     for (auto const& r : results) {
-      csv << r.at.lattice << ',' << r.at.seed << ',' << (r.equilibrium() ? 1 : 0);
+      csv << r.at.lattice << ',' << r.at.seed << ',' << int(r.iso_equilibrium()) << ',' << int(r.shear_equilibrium());
       for (double v : r.v) csv << ',' << cell(v);
       std::string f = r.failure;
       std::replace(f.begin(), f.end(), '"', '\'');
@@ -318,42 +388,54 @@ int run_example(int argc, char** argv) {
   }
   {
     std::ofstream csv(opt.out / "size_study_sizes.csv");
-    csv << "lattice,runs,counted";
-    for (auto n : value_names) csv << ',' << n << "_mean," << n << "_sd," << n << "_n";
+    csv << "lattice,runs,iso_counted,shear_counted";
+    for (auto const& d : values) csv << ',' << d.name << "_mean," << d.name << "_sd," << d.name << "_n";
     csv << '\n';
     for (auto const& s : sizes) {
-      csv << s.lattice << ',' << s.runs << ',' << s.counted;
+      csv << s.lattice << ',' << s.runs << ',' << s.iso_counted << ',' << s.shear_counted;
       for (int k = 0; k < n_values; ++k) csv << ',' << cell(s.mean[k]) << ',' << cell(s.sd[k]) << ',' << s.n[k];
       csv << '\n';
     }
   }
   {
     std::ofstream md(opt.out / "size_study.md");
-    md << "| size | runs at equilibrium / all | CPU s per run | N0 | E0 (MPa) | ν0 | α0 | φ (°) | ψ (°) | h (MPa) | n_s | "
-          "h at q = 0 (GPa) | n_s at q = 0 | h0, two states (GPa) | n0, two states |\n"
-       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-    // mean ± SD (over the runs at equilibrium; the SD needs two of them)
+    md << "| size | runs | q = 0 / q/p = 0.3 at equilibrium | CPU s per run | N0 | E0 (MPa) | ν0 | α0 | h at q = 0 (GPa) | "
+          "n_s at q = 0 | φ (°) | ψ (°) | h (MPa) | n_s | h0, two states (GPa) | n0, two states |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    // mean ± SD over the states at equilibrium (the SD needs two), with the count where it is not every such state
     auto pm = [](size_summary const& s, char const* name, double scale, char const* spec) {
       int const k = value_index(name);
       std::string out = num(s.mean[k] / scale, spec);
       if (std::isfinite(s.sd[k])) out += " ± " + num(s.sd[k] / scale, spec);
+      std::size_t const expected = values[k].state == of_state::shear ? s.shear_counted
+                                   : values[k].state == of_state::iso ? s.iso_counted
+                                                                      : std::min(s.iso_counted, s.shear_counted);
+      if (s.n[k] != expected) out += " (n = " + std::to_string(s.n[k]) + ")";
       return out;
     };
     for (auto const& s : sizes) {
-      md << "| " << s.lattice << "×" << s.lattice << " | " << s.counted << " / " << s.runs << " | "
-         << num(s.mean[value_index("cpu_s")], "%.0f") << " | " << pm(s, "N0", 1, "%.3f") << " | "
-         << pm(s, "E0", 1e6, "%.1f") << " | " << pm(s, "nu0", 1, "%.3f") << " | " << pm(s, "alpha0", 1, "%.3f") << " | "
+      md << "| " << s.lattice << "×" << s.lattice << " | " << s.runs << " | " << s.iso_counted << " / "
+         << s.shear_counted << " | " << num(s.mean[value_index("cpu_s")], "%.0f") << " | " << pm(s, "N0", 1, "%.3f")
+         << " | " << pm(s, "E0", 1e6, "%.1f") << " | " << pm(s, "nu0", 1, "%.3f") << " | " << pm(s, "alpha0", 1, "%.3f")
+         << " | " << pm(s, "h_iso", 1e9, "%.2f") << " | " << pm(s, "ns_iso", 1, "%.3f") << " | "
          << pm(s, "phi", 1, "%.1f") << " | " << pm(s, "psi", 1, "%.1f") << " | " << pm(s, "h", 1e6, "%.0f") << " | "
-         << pm(s, "ns", 1, "%.3f") << " | " << pm(s, "h_iso", 1e9, "%.2f") << " | " << pm(s, "ns_iso", 1, "%.3f")
-         << " | " << pm(s, "h0_two_state", 1e9, "%.1f") << " | " << pm(s, "n0_two_state", 1, "%.3f") << " |\n";
+         << pm(s, "ns", 1, "%.3f") << " | " << pm(s, "h0_two_state", 1e9, "%.1f") << " | "
+         << pm(s, "n0_two_state", 1, "%.3f") << " |\n";
     }
-    md << "\nRuns not at equilibrium (a preparation or probe at its relaxation cap) or failed: listed in "
-          "size_study.csv, not in the means.\n";
-    for (auto const& r : results)
-      if (!r.equilibrium())
-        md << "- " << r.at.lattice << "×" << r.at.lattice << " seed " << r.at.seed << ": "
-           << (r.failure.empty() ? num(r["unconverged"], "%.0f") + " relaxations at their cap" : "failed: " + r.failure)
-           << '\n';
+    md << "\nmean ± sample SD over the states at equilibrium (a state with a preparation or probe at its relaxation "
+          "cap is listed in size_study.csv, not in the means):\n";
+    for (auto const& r : results) {
+      if (!r.failure.empty()) {
+        md << "- " << r.at.lattice << "×" << r.at.lattice << " seed " << r.at.seed << ": failed: " << r.failure << '\n';
+        continue;
+      }
+      if (!r.iso_equilibrium())
+        md << "- " << r.at.lattice << "×" << r.at.lattice << " seed " << r.at.seed << ", q = 0: "
+           << num(r["unconverged_iso"], "%.0f") << " relaxations at their cap\n";
+      if (!r.shear_equilibrium())
+        md << "- " << r.at.lattice << "×" << r.at.lattice << " seed " << r.at.seed << ", q/p = 0.3: "
+           << num(r["unconverged_shear"], "%.0f") << " relaxations at their cap\n";
+    }
   }
   std::ofstream js(opt.out / "summary.json");
   polygrain::io::json_writer j(js);
@@ -361,19 +443,21 @@ int run_example(int argc, char** argv) {
   j.key("preset").begin_object();
   preset.write(j);
   j.end_object();
-  j.member("runs", runs_text)
+  j.member("preset_overridden", "lattice and seed: per run (runs); directions: probe_directions")
+      .member("runs", runs_text)
       .member("probe_directions", static_cast<unsigned long long>(directions))
       .member("states", "q = 0: N0, E0, nu0, alpha0, h_iso, ns_iso; q/p = 0.3: phi, psi, h, ns; p = the preset's")
       .member("two_state_law", "h = h0 exp(-n_s/n0) through (ns_iso, h_iso) and (ns, h)")
-      .member("means", "over the runs at equilibrium only (no relaxation at its cap)");
+      .member("means", "sample mean and SD (n - 1) over the states at equilibrium (no relaxation at its cap)");
   j.key("sizes").begin_array();
   for (auto const& s : sizes) {
     j.begin_object()
         .member("lattice", s.lattice)
         .member("runs", static_cast<unsigned long long>(s.runs))
-        .member("counted", static_cast<unsigned long long>(s.counted));
+        .member("iso_at_equilibrium", static_cast<unsigned long long>(s.iso_counted))
+        .member("shear_at_equilibrium", static_cast<unsigned long long>(s.shear_counted));
     for (int k = 0; k < n_values; ++k) {
-      j.key(value_names[k]).begin_object().member("mean", s.mean[k]).member("sd", s.sd[k]);
+      j.key(values[k].name).begin_object().member("mean", s.mean[k]).member("sd", s.sd[k]);
       j.member("n", static_cast<unsigned long long>(s.n[k])).end_object();
     }
     j.end_object();

@@ -31,13 +31,18 @@ struct example_options {
   bool paper_scale() const { return fidelity == "full" || fidelity == "paper"; }
 };
 
+/// Whether an example takes --lattice N: the laboratory examples (those whose sample is the lab preset's) do; the
+/// others would ignore it, so they refuse it.
+enum class lattice_option { refused, accepted };
+
 [[noreturn]] inline void usage_error(char const* program, std::string const& what) {
   std::cerr << program << ": " << what << "\nusage: " << program
-            << " [--fidelity smoke|quick|full|paper] [--seed N] [--threads N] [--out DIR] [--lattice N]\n";
+            << " [--fidelity smoke|quick|full|paper] [--seed N] [--threads N] [--out DIR] [--lattice N (laboratory examples)]\n";
   std::exit(2);
 }
 
-inline example_options parse_options(int argc, char** argv, std::string const& default_out) {
+inline example_options parse_options(int argc, char** argv, std::string const& default_out,
+                                     lattice_option lattice = lattice_option::refused) {
   example_options o;
   o.out = default_out;
   for (int i = 1; i < argc; ++i) {
@@ -68,6 +73,8 @@ inline example_options parse_options(int argc, char** argv, std::string const& d
     } else if (arg == "--out") {
       o.out = next();
     } else if (arg == "--lattice") {
+      if (lattice == lattice_option::refused)
+        usage_error(argv[0], "--lattice is not an option of this example (its sample is not the laboratory preset's)");
       auto const n = number(next());
       // Below 3×3 no polygon is interior (nothing to count); above 400×400 the tessellation alone needs gigabytes.
       if (n < 3 || n > 400) usage_error(argv[0], "--lattice expects a side of 3 to 400 polygons, got " + std::to_string(n));

@@ -57,7 +57,7 @@ inline slope_estimate slope_of(std::vector<double> const& x, std::vector<double>
 class fabric_figure {
  public:
   fabric_figure(int argc, char** argv, std::string const& default_out)
-      : opt(parse_options(argc, argv, default_out)),
+      : opt(parse_options(argc, argv, default_out, lattice_option::accepted)),
         preset(make_lab_preset(opt)),
         grid(load_or_run_grid(preset, grid_points(preset), opt)),
         references(coordination_references(grid, notes)) {}

@@ -180,10 +180,14 @@ inline grid_state load_state(polygrain::campaign::campaign_results<double>::stat
 
 }  // namespace detail
 
-/// The campaign store of a run: <out>/../campaign-<fidelity>-seed<seed> (…-L<N>-seed<seed> with --lattice N), shared
-/// by the figure examples that the reproduction runner writes side by side into out/<name>, and by campaign_runner.
+/// The campaign store of a run: <out>/../campaign-<fidelity>-seed<seed> (…-L<N>-seed<seed> with a --lattice N other
+/// than the preset's own side), shared by the figure examples that the reproduction runner writes side by side into
+/// out/<name>, and by campaign_runner.
 inline std::filesystem::path grid_cache(example_options const& opt) {
-  std::string const size = opt.lattice > 0 ? "-L" + std::to_string(opt.lattice) : "";
+  example_options preset_side = opt;
+  preset_side.lattice = 0;
+  bool const other_side = opt.lattice > 0 && opt.lattice != make_lab_preset(preset_side).lattice;
+  std::string const size = other_side ? "-L" + std::to_string(opt.lattice) : "";
   return opt.out.parent_path() / ("campaign-" + opt.fidelity + size + "-seed" + std::to_string(opt.seed));
 }
 
