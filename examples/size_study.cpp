@@ -114,7 +114,9 @@ run_result run_one(run_key const& at, examples::lab_preset preset, std::size_t d
       double const c0 = examples::process_cpu_seconds();
       auto sim = polygrain::protocol::make_lab_simulation(preset.sample(), prm);
       double const build = examples::process_cpu_seconds() - c0;
-      auto s = examples::prepare_and_probe(sim, p, qp * p, prm, directions, preset.magnitude, threads);
+      std::string const label = "size_study " + std::to_string(at.lattice) + "x" + std::to_string(at.lattice) +
+                                " seed " + std::to_string(at.seed);
+      auto s = examples::prepare_and_probe(sim, p, qp * p, prm, directions, preset.magnitude, threads, label);
       s.prep_cpu += build;
       return s;
     };

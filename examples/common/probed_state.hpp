@@ -5,6 +5,7 @@
 // probes of protocol::run_probes from it (docs/protocol.md). CPU seconds are those of the whole process (every thread).
 #pragma once
 
+#include <cstdio>
 #include <ctime>
 #include <limits>
 #include <string>
@@ -12,6 +13,7 @@
 
 #include "polygrain/analysis/fabric.hpp"
 #include "polygrain/core/error.hpp"
+#include "polygrain/io/progress_meter.hpp"
 #include "polygrain/protocol/prepare_state.hpp"
 #include "polygrain/protocol/probe_set.hpp"
 
@@ -31,16 +33,21 @@ struct probed_state {
 
 /// Prepares `sim` (a stress_contour simulation, e.g. protocol::lab_simulation) to (p, q) and probes it in
 /// `directions` equally spaced directions of amplitude `magnitude`. A numerical_error of the model is rethrown with
-/// the state and the step where it happened.
+/// the state and the step where it happened. With a `label`, the ramps and the probes are counted on stderr
+/// ("<label>, q/p = X: ramps ..." and "...: probes ..."); without, it is silent.
 template <class S, class Sim>
 probed_state<S> prepare_and_probe(Sim& sim, S p, S q, polygrain::protocol::protocol_parameters<S> const& prm,
-                                  std::size_t directions, S magnitude, unsigned threads) {
+                                  std::size_t directions, S magnitude, unsigned threads, std::string const& label = "") {
   namespace protocol = polygrain::protocol;
   probed_state<S> r;
+  std::string const what = label + ", q/p = " + std::to_string(double(q / p)).substr(0, 4);
+  std::FILE* const out = label.empty() ? nullptr : stderr;
+  polygrain::io::progress_meter ramps(what + ": ramps", double(protocol::preparation_stages(p, q, prm)), out);
+  polygrain::io::progress_meter probes(what + ": probes", double(directions), out);
   double c0 = process_cpu_seconds();
   protocol::preparation_report<S> rep;
   try {
-    rep = protocol::prepare_state(sim, p, q, prm);
+    rep = protocol::prepare_state(sim, p, q, prm, &ramps);
   } catch (polygrain::numerical_error const& e) {  // where it stopped is part of the finding
     throw polygrain::numerical_error(std::string(e.what()) + " (preparing q/p = " + std::to_string(double(q / p)) +
                                      ", at step " + std::to_string(sim.step_count()) + ")");
@@ -54,7 +61,7 @@ probed_state<S> prepare_and_probe(Sim& sim, S p, S q, polygrain::protocol::proto
   c0 = process_cpu_seconds();
   r.probes = protocol::run_probes(sim, protocol::reference_stress<S>{p + q, p - q},
                                   protocol::probe_directions<S>(directions), magnitude, prm,
-                                  protocol::probe_kind::bardet, threads);
+                                  protocol::probe_kind::bardet, threads, &probes);
   r.probe_cpu = process_cpu_seconds() - c0;
   for (auto const& pr : r.probes) r.probe_steps.push_back(double(pr.steps));
   return r;
