@@ -30,6 +30,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/atomic_file.hpp"
 #include "common/example_cli.hpp"
 #include "common/lab_presets.hpp"
 #include "common/probed_state.hpp"
@@ -178,22 +179,17 @@ std::string protocol_line(run_key const& at, examples::lab_preset preset, std::s
 }
 
 void write_cache(fs::path const& file, std::string const& protocol, run_result const& r) {
-  fs::path const tmp = file.string() + ".tmp";
-  {
-    std::ofstream f(tmp);
-    f << cache_magic << '\n' << "protocol " << protocol << '\n';
-    for (int k = 0; k < n_values; ++k) {
-      char b[96];
-      std::snprintf(b, sizeof b, "%s %a\n", values[k].name, r.v[k]);
-      f << b;
-    }
-    std::string failure = r.failure;  // one line
-    std::replace(failure.begin(), failure.end(), '\n', ' ');
-    f << "failure " << failure << '\n' << "end\n";
-    f.close();
-    if (!f) throw polygrain::io_error("size_study: cannot write '" + tmp.string() + "'");
+  std::ostringstream f;
+  f << cache_magic << '\n' << "protocol " << protocol << '\n';
+  for (int k = 0; k < n_values; ++k) {
+    char b[96];
+    std::snprintf(b, sizeof b, "%s %a\n", values[k].name, r.v[k]);
+    f << b;
   }
-  fs::rename(tmp, file);
+  std::string failure = r.failure;  // one line
+  std::replace(failure.begin(), failure.end(), '\n', ' ');
+  f << "failure " << failure << '\n' << "end\n";
+  examples::write_file_atomically(file, f.str(), "size_study");
 }
 
 /// The cached run, or false when there is none. A file that is damaged, truncated or of another protocol is

@@ -32,6 +32,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/atomic_file.hpp"
 #include "common/example_cli.hpp"
 #include "common/lab_presets.hpp"
 #include "common/probed_state.hpp"
@@ -232,20 +233,18 @@ run_outcome run_setting(setting const& st, examples::lab_preset const& preset, u
 constexpr char const* cache_magic = "polygrain-tradeoffs-run 1";
 
 void write_cache(fs::path const& file, std::string const& key, run_outcome const& o) {
-  fs::path const tmp = file.string() + ".tmp";
-  {
-    std::ofstream f(tmp);
-    f << cache_magic << '\n' << "key " << key << '\n';
-    for (auto const& c : o.entries) {
-      char b[1024];
-      std::snprintf(b, sizeof b, "entry %zu %a %a %a %a %a %a %a %a %zu\n", c.directions, c.cpu, c.steps, c.N0, c.E0,
-                    c.nu0, c.phi, c.psi, c.h, c.unconverged);
-      f << b;
-    }
-    if (!o.failure.empty()) f << "failure " << o.failure << '\n';
-    if (!f) throw polygrain::io_error("tradeoffs: cannot write '" + tmp.string() + "'");
+  std::ostringstream f;
+  f << cache_magic << '\n' << "key " << key << '\n';
+  for (auto const& c : o.entries) {
+    char b[1024];
+    std::snprintf(b, sizeof b, "entry %zu %a %a %a %a %a %a %a %a %zu\n", c.directions, c.cpu, c.steps, c.N0, c.E0,
+                  c.nu0, c.phi, c.psi, c.h, c.unconverged);
+    f << b;
   }
-  fs::rename(tmp, file);
+  std::string failure = o.failure;  // one line: the reader takes the rest of the line
+  std::replace(failure.begin(), failure.end(), '\n', ' ');
+  if (!failure.empty()) f << "failure " << failure << '\n';
+  examples::write_file_atomically(file, f.str(), "tradeoffs");
 }
 
 /// The cached run of `key`, or false when there is none (a damaged or foreign file is reported and recomputed).
