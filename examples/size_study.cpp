@@ -7,9 +7,9 @@
 // the whole grid, from two states only (its own definition, the same at every size: a size trend in it is a size
 // effect).
 //   size_study [--fidelity smoke|quick|full] [--threads N] [--out DIR] [--runs 10:5,20:3,40:1] [--directions N]
-// --runs lists size:seeds (seeds 1..seeds at that size, each size once); --directions (default 12: the trade study
-// measured 12 against 36 directions at 0.7° in φ and 0.01 % in E0, docs/tradeoffs.md; at most 6 at smoke) the probes
-// per state.
+// --runs lists size:seeds (seeds 1..seeds at that size) or size:first-last (a range of seeds, so that processes can
+// share an output folder), each size once; --directions (default 12: the trade study measured 12 against 36
+// directions at 0.7° in φ and 0.01 % in E0, docs/tradeoffs.md; at most 6 at smoke) the probes per state.
 // Every run is cached in <out>/runs/ (one file per size and seed, written atomically, with the protocol it ran) and
 // reused: a killed study resumes, and a later call with more sizes or seeds only runs what is new. Each state counts
 // in the means only when it is at equilibrium (no preparation or probe of it at its relaxation cap). Writes into
@@ -227,7 +227,8 @@ bool read_cache(fs::path const& file, std::string const& protocol, run_result& r
   return true;
 }
 
-/// "10:5,20:3" → (10, seeds 1..5), (20, seeds 1..3). Each size once.
+/// "10:5,20:3" → (10, seeds 1..5), (20, seeds 1..3); "40:2-3" → (40, seeds 2 and 3): a range of seeds, so that
+/// separate processes (cores, jobs of an array) can share one output folder. Each size once.
 std::vector<run_key> parse_runs(char const* program, std::string const& text) {
   std::vector<run_key> runs;
   std::vector<long> sizes;
@@ -241,16 +242,21 @@ std::vector<run_key> parse_runs(char const* program, std::string const& text) {
   };
   while (std::getline(ss, item, ',')) {
     auto const colon = item.find(':');
-    long n = 0, seeds = 0;
+    std::string const seeds = colon == std::string::npos ? "" : item.substr(colon + 1);
+    auto const dash = seeds.find('-');
+    long n = 0, first = 1, last = 0;
     bool const ok = colon != std::string::npos && integer(item.substr(0, colon), n) &&
-                    integer(item.substr(colon + 1), seeds) && n >= 3 && n <= 400 && seeds >= 1 && seeds <= 1000;
+                    (dash == std::string::npos ? integer(seeds, last)
+                                               : integer(seeds.substr(0, dash), first) &&
+                                                     integer(seeds.substr(dash + 1), last)) &&
+                    n >= 3 && n <= 400 && first >= 1 && first <= last && last <= 1000;
     if (!ok)
-      examples::usage_error(program, "--runs expects size:seeds[,size:seeds...] with sizes 3 to 400 and 1 to 1000 "
-                                     "seeds, got '" + item + "'");
+      examples::usage_error(program, "--runs expects size:seeds or size:first-last[,...] with sizes 3 to 400 and "
+                                     "seeds 1 to 1000, got '" + item + "'");
     if (std::find(sizes.begin(), sizes.end(), n) != sizes.end())
       examples::usage_error(program, "--runs lists the size " + std::to_string(n) + " twice");
     sizes.push_back(n);
-    for (long s = 1; s <= seeds; ++s) runs.push_back({int(n), static_cast<unsigned long long>(s)});
+    for (long s = first; s <= last; ++s) runs.push_back({int(n), static_cast<unsigned long long>(s)});
   }
   if (runs.empty() || text.back() == ',') examples::usage_error(program, "--runs lists no run or ends with ','");
   return runs;
