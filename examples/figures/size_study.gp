@@ -29,9 +29,10 @@ do for [i=1:words(ks)] {
   ec = word(eqs, i) + 0
   sc = word(scales, i) + 0.0
   set title word(titles, i)
-  # A size with one state at equilibrium has no SD: its mean is drawn with a bar of 0.
+  # A size with one state at equilibrium has no SD: its mean is drawn with a bar of 0. The two-state law of a run with
+  # a failed state is meaningless (orders of magnitude off), so those panels draw no crosses.
   plot runs skip 1 u 1:((ec == 0 ? $3 * $4 : column(ec)) == 1 ? column(5 + k) / sc : 1/0) w p pt 7 ps 0.6 lc rgb "#7f7f7f", \
-       runs skip 1 u 1:((ec == 0 ? $3 * $4 : column(ec)) == 0 ? column(5 + k) / sc : 1/0) w p pt 2 ps 1 lc rgb "#d62728", \
+       runs skip 1 u 1:(ec != 0 && column(ec) == 0 ? column(5 + k) / sc : 1/0) w p pt 2 ps 1 lc rgb "#d62728", \
        sizes skip 1 u 1:(column(5 + 3 * k) / sc):(valid(6 + 3 * k) ? column(6 + 3 * k) / sc : 0) w yerrorlines pt 5 ps 1.2 lw 2 lc rgb "#1f77b4"
 }
 unset multiplot
