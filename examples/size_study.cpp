@@ -123,14 +123,9 @@ run_result run_one(run_key const& at, examples::lab_preset preset, std::size_t d
     };
     auto const iso = state(0.0);
     auto const shear = state(shear_qp);
-    auto unconverged = [](examples::probed_state<double> const& s) {
-      double n = s.prep_relaxed ? 0 : 1;
-      for (auto const& pr : s.probes) n += pr.converged() ? 0 : 1;
-      return n;
-    };
     r["cpu_s"] = iso.prep_cpu + iso.probe_cpu + shear.prep_cpu + shear.probe_cpu;
-    r["unconverged_iso"] = unconverged(iso);
-    r["unconverged_shear"] = unconverged(shear);
+    r["unconverged_iso"] = double(iso.relaxations_at_cap());
+    r["unconverged_shear"] = double(shear.relaxations_at_cap());
     r["N0"] = iso.N;
     auto const el = analysis::elasticity_of(iso.probes);
     r["E0"] = el.E();
@@ -264,7 +259,7 @@ std::vector<run_key> parse_runs(char const* program, std::string const& text) {
 
 struct size_summary {
   int lattice = 0;
-  std::size_t runs = 0, iso_counted = 0, shear_counted = 0;  ///< runs; states at equilibrium
+  std::size_t runs = 0, iso_counted = 0, shear_counted = 0, both_counted = 0;  ///< runs; states at equilibrium
   double mean[n_values], sd[n_values];                        ///< sample mean and SD (n − 1) of the counted values
   std::size_t n[n_values];                                    ///< how many values each mean is of
 };
@@ -279,7 +274,12 @@ std::vector<size_summary> summarise(std::vector<run_result> const& results) {
     size_summary s;
     s.lattice = L;
     for (auto const& r : results)
-      if (r.at.lattice == L) ++s.runs, s.iso_counted += r.iso_equilibrium(), s.shear_counted += r.shear_equilibrium();
+      if (r.at.lattice == L) {
+        ++s.runs;
+        s.iso_counted += r.counts(of_state::iso);
+        s.shear_counted += r.counts(of_state::shear);
+        s.both_counted += r.counts(of_state::both);
+      }
     for (int k = 0; k < n_values; ++k) {
       std::vector<double> v;
       for (auto const& r : results)
@@ -413,7 +413,7 @@ int run_example(int argc, char** argv) {
       if (std::isfinite(s.sd[k])) out += " ± " + num(s.sd[k] / scale, spec);
       std::size_t const expected = values[k].state == of_state::shear ? s.shear_counted
                                    : values[k].state == of_state::iso ? s.iso_counted
-                                                                      : std::min(s.iso_counted, s.shear_counted);
+                                                                      : s.both_counted;
       if (s.n[k] != expected) out += " (n = " + std::to_string(s.n[k]) + ")";
       return out;
     };

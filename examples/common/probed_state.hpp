@@ -29,6 +29,14 @@ struct probed_state {
   double n_s = std::numeric_limits<double>::quiet_NaN();    ///< sliding fraction N_s/N of the same contacts
   double prep_cpu = 0, probe_cpu = 0, prep_steps = 0;
   bool prep_relaxed = true;  ///< every relaxation of the preparation converged (none hit its cap)
+
+  /// Relaxations that hit their cap: the preparation's (0 or 1) and one per probe that did not converge. 0 means the
+  /// state is at equilibrium.
+  std::size_t relaxations_at_cap() const {
+    std::size_t n = prep_relaxed ? 0 : 1;
+    for (auto const& pr : probes) n += pr.converged() ? 0 : 1;
+    return n;
+  }
 };
 
 /// Prepares `sim` (a stress_contour simulation, e.g. protocol::lab_simulation) to (p, q) and probes it in
