@@ -65,6 +65,11 @@ add_test(NAME example.tradeoffs_clean
          COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_CURRENT_BINARY_DIR}/example-out/tradeoffs)
 set_tests_properties(example.tradeoffs_clean PROPERTIES FIXTURES_SETUP tradeoffs_out)
 set_tests_properties(example.tradeoffs PROPERTIES FIXTURES_REQUIRED tradeoffs_out)
+# The full study (20×20) leaves the knobs measured elsewhere out, and says so instead of running nothing.
+add_test(NAME example.tradeoffs_full_refuses_knob
+         COMMAND tradeoffs --fidelity full --knobs dt,integrator --out ${CMAKE_CURRENT_BINARY_DIR}/example-out/tradeoffs-refused)
+set_tests_properties(example.tradeoffs_full_refuses_knob PROPERTIES
+  PASS_REGULAR_EXPRESSION "the knob 'integrator' is not part of the full study")
 # size_study caches its runs the same way: its smoke test starts from an empty folder, and a second test reruns it
 # there, requiring every run read back from the cache, the same table byte for byte, and the figure drawn
 # (tests/examples/check_size_study.sh, beside this folder in polygrain's repository).

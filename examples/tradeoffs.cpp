@@ -5,8 +5,10 @@
 // the protocol (two preparations and their probes) and the constants E0, ν0, N0 (q = 0) and φ, ψ, h (q/p = 0.3) are
 // measured. The deviation of each constant from its knob's most accurate affordable setting against the cost is the
 // work–precision plot; the seeds give the spread a numerical error should stay below.
-//   tradeoffs [--fidelity smoke|quick] [--seed N] [--threads N] [--out DIR] [--knobs dt,integrator,...]
-// Knobs: dt, integrator, alpha4, relaxation, directions, scalar, roundoff, overlap, size, seed (default: all).
+//   tradeoffs [--fidelity smoke|quick|full] [--seed N] [--threads N] [--out DIR] [--knobs dt,integrator,...]
+// Knobs: dt, integrator, alpha4, relaxation, directions, scalar, roundoff, overlap, size, seed (default: all). At
+// full (20×20) the study is dt, relaxation, directions, roundoff, overlap and 3 seeds, at 12 directions but for the
+// directions knob (make_settings says why the others are left to the quick study, the α4 ladder and the size study).
 // Every run is cached in <out>/runs/ (one file per setting, written atomically) and reused: a killed study resumes.
 // Writes into --out: tradeoffs.csv and tradeoffs.md (one row per setting), tradeoffs_spread.csv (the seed spread), expected_error.md
 // (the baseline preset's deviation per knob: the table scripts/report.sh quotes) and summary.json (the same numbers,
@@ -280,9 +282,15 @@ bool read_cache(fs::path const& file, std::string const& key, run_outcome& o) {
   return true;
 }
 
+/// Which study: the smoke plumbing, the quick preset's full study, or the full preset's study at 20×20 (the knobs
+/// whose cost there is affordable; the others are answered by the quick study, the 20×20 α4 ladder and the size
+/// study, docs/tradeoffs.md).
+enum class study { smoke, quick, full };
+
 /// The knobs and their settings around the baseline. The reference of each knob is its most accurate setting this
-/// machine affords in minutes (scalar and overlap: the baseline itself; seed: none, it gives the spread).
-std::vector<setting> make_settings(bool smoke, setting const& base) {
+/// machine affords in minutes (scalar and overlap: the baseline itself; seed: none, it gives the spread). An empty
+/// list leaves the knob out of the study.
+std::vector<setting> make_settings(study which, setting const& base) {
   std::vector<setting> s;
   auto add = [&](std::string knob, std::string label, auto&& change, bool reference = false) {
     setting x = base;
@@ -297,31 +305,42 @@ std::vector<setting> make_settings(bool smoke, setting const& base) {
     std::snprintf(b, sizeof b, "%g", v);
     return std::string(b);
   };
-  std::vector<double> const dts = smoke ? std::vector<double>{0.02, 0.0025}
-                                     : std::vector<double>{0.04, 0.02, 0.01, 0.005, 0.0025};
+  bool const smoke = which == study::smoke, full = which == study::full;
+  using list = std::vector<double>;
+  // At 20×20 a run costs ~7× the quick one: Δt goes down to 0.01 t_s only (Verlet's error at 0.02 was 10⁻⁵ at 10×10).
+  list const dts = smoke ? list{0.02, 0.0025} : full ? list{0.04, 0.02, 0.01} : list{0.04, 0.02, 0.01, 0.005, 0.0025};
   for (double dt : dts) add("dt", num(dt), [&](setting& x) { x.dt = dt; }, dt == dts.back());
-  // gear5 is stable only below ~0.003 t_s (docs/integrators.md): it is compared with Verlet at its own Δt.
-  double const gear_dt = std::min(dts.back(), 0.0025);
-  add("integrator", "verlet " + num(gear_dt), [&](setting& x) { x.dt = gear_dt; }, true);
-  add("integrator", "gear5 " + num(gear_dt), [&](setting& x) { x.dt = gear_dt, x.gear5 = true; });
-  std::vector<double> const a4 = smoke ? std::vector<double>{10, 20} : std::vector<double>{25, 50, 100, 200, 400};
-  for (double a : a4) add("alpha4", num(a), [&](setting& x) { x.alpha4 = a; }, a == a4.back());
-  std::vector<double> const tol = smoke ? std::vector<double>{1, 0.1} : std::vector<double>{100, 10, 1, 0.1, 0.01};
+  if (!full) {  // at 20×20 gear5 at Δt ≤ 0.003 t_s would cost ~50 CPU-minutes for what 10×10 already shows (≤ 2·10⁻⁶)
+    // gear5 is stable only below ~0.003 t_s (docs/integrators.md): it is compared with Verlet at its own Δt.
+    double const gear_dt = std::min(dts.back(), 0.0025);
+    add("integrator", "verlet " + num(gear_dt), [&](setting& x) { x.dt = gear_dt; }, true);
+    add("integrator", "gear5 " + num(gear_dt), [&](setting& x) { x.dt = gear_dt, x.gear5 = true; });
+    // At 20×20 the α4 knob is the ladder of scripts/alpha4_ladder.sh (docs/reproduction.md), not rerun here.
+    list const a4 = smoke ? list{10, 20} : list{25, 50, 100, 200, 400};
+    for (double a : a4) add("alpha4", num(a), [&](setting& x) { x.alpha4 = a; }, a == a4.back());
+  }
+  list const tol = smoke ? list{1, 0.1} : full ? list{10, 1, 0.1} : list{100, 10, 1, 0.1, 0.01};
   for (double t : tol) add("relaxation", num(t), [&](setting& x) { x.tolerance = t; }, t == tol.back());
   std::size_t const full_circle = smoke ? 12 : 36;
   add("directions", std::to_string(full_circle), [&](setting& x) { x.directions = full_circle; }, true);
-  add("scalar", "double", [](setting&) {}, true);
-  add("scalar", "float", [](setting& x) { x.single = true; });
-  // At the sample's corner float cannot resolve p/kn = 1e-3 (prepare_state refuses it, naming why); centred, it can.
-  add("scalar", "float centred", [](setting& x) { x.single = true, x.centred = true; });
+  if (!full) {  // float fails at 10×10 (its drift floor is above the probes' strains); it cannot do better at 20×20
+    add("scalar", "double", [](setting&) {}, true);
+    add("scalar", "float", [](setting& x) { x.single = true; });
+    // At the sample's corner float cannot resolve p/kn = 1e-3 (prepare_state refuses it, naming why); centred, it can.
+    add("scalar", "float centred", [](setting& x) { x.single = true, x.centred = true; });
+  }
   // The round-off floor: the same sample in double, translated. Deviations below this one are chaos, not the knob.
   add("roundoff", "double", [](setting&) {}, true);
   add("roundoff", "double centred", [](setting& x) { x.centred = true; });
   add("overlap", "clipper", [](setting&) {}, true);
   add("overlap", "boost", [](setting& x) { x.boost = true; });
-  std::vector<int> const sizes = smoke ? std::vector<int>{4, 5} : std::vector<int>{6, 8, 10, 14, 20};
-  for (int n : sizes) add("size", std::to_string(n) + "x" + std::to_string(n), [&](setting& x) { x.lattice = n; }, n == sizes.back());
-  for (unsigned long long k = 1; k <= (smoke ? 2u : 5u); ++k) add("seed", std::to_string(k), [&](setting& x) { x.seed = k; });
+  if (!full) {  // at 20×20 the size knob is the size study (examples/size_study.cpp), with several seeds per size
+    std::vector<int> const sizes = smoke ? std::vector<int>{4, 5} : std::vector<int>{6, 8, 10, 14, 20};
+    for (int n : sizes)
+      add("size", std::to_string(n) + "x" + std::to_string(n), [&](setting& x) { x.lattice = n; }, n == sizes.back());
+  }
+  unsigned long long const seeds = smoke ? 2 : full ? 3 : 5;  // the size study's count at 20×20
+  for (unsigned long long k = 1; k <= seeds; ++k) add("seed", std::to_string(k), [&](setting& x) { x.seed = k; });
   return s;
 }
 
@@ -376,22 +395,29 @@ static int run_example(int argc, char** argv) {
     }
   }
   auto const opt = examples::parse_options(int(rest.size()), rest.data(), "out/tradeoffs");
-  if (opt.fidelity != "smoke" && opt.fidelity != "quick")
-    examples::usage_error(argv[0], "tradeoffs runs around the smoke or the quick preset, got --fidelity " + opt.fidelity);
+  if (opt.fidelity != "smoke" && opt.fidelity != "quick" && opt.fidelity != "full")
+    examples::usage_error(argv[0], "tradeoffs runs around the smoke, quick or full preset, got --fidelity " + opt.fidelity);
+  study const which = opt.smoke() ? study::smoke : opt.fidelity == "full" ? study::full : study::quick;
   auto const preset = examples::make_lab_preset(opt);
   setting base;
   base.lattice = preset.lattice;
   base.dt = preset.protocol.dt;
   base.alpha4 = preset.protocol.alpha4;
-  base.directions = preset.directions;
+  // At full every knob but the directions runs at 12 directions (a third of the cost of the preset's 36; no knob but
+  // the directions depends on them), and the preset's 36 is the directions knob's reference.
+  base.directions = which == study::full ? std::size_t(12) : preset.directions;
   base.seed = opt.seed;
-  auto settings = make_settings(opt.smoke(), base);
+  auto settings = make_settings(which, base);
   static char const* const all_knobs[] = {"dt", "integrator", "alpha4", "relaxation", "directions",
                                           "scalar", "roundoff", "overlap", "size", "seed"};
-  for (auto const& k : knobs)
+  for (auto const& k : knobs) {
     if (std::find(std::begin(all_knobs), std::end(all_knobs), k) == std::end(all_knobs))
       examples::usage_error(argv[0], "unknown knob '" + k + "' (dt, integrator, alpha4, relaxation, directions, "
                                      "scalar, roundoff, overlap, size, seed)");
+    if (std::none_of(settings.begin(), settings.end(), [&](setting const& s) { return s.knob == k; }))
+      examples::usage_error(argv[0], "the knob '" + k + "' is not part of the " + opt.fidelity +
+                                         " study (docs/tradeoffs.md says where it is measured)");
+  }
   if (!knobs.empty())
     settings.erase(std::remove_if(settings.begin(), settings.end(),
                                   [&](setting const& s) { return std::find(knobs.begin(), knobs.end(), s.knob) == knobs.end(); }),
@@ -584,18 +610,25 @@ static int run_example(int argc, char** argv) {
     std::string size_row, md_rows;
     for (auto const& [knob, ref, b] : pairs) {
       bool const size = std::string(knob) == "size";
+      // At full the study's baseline probes 12 directions and the preset the reference's 36: the row is what 12
+      // would cost the preset, not its error, and stays out of the sum.
+      bool const study_only = std::string(knob) == "directions" && base.directions != preset.directions;
       std::ostringstream line;
-      line << "| " << (size ? "size (one seed: a size effect plus sample variation, not in the sum)" : knob) << " | "
-           << ref->st.label << " |";
+      line << "| "
+           << (size         ? std::string("size (one seed: a size effect plus sample variation, not in the sum)")
+               : study_only ? "directions (the study's " + std::to_string(base.directions) + " against the preset's " +
+                                  std::to_string(preset.directions) + ", its reference: the preset's error is 0, not in the sum)"
+                            : std::string(knob))
+           << " | " << ref->st.label << " |";
       for (int k = 0; k < n_constants; ++k) {
         double const d = deviation(value_of(b->c, k), value_of(ref->c, k), k);
-        if (!size) total[k] += d;
+        if (!size && !study_only) total[k] += d;
         line << ' ' << readable_deviation(d, k) << " |";
       }
       char ratio[32];
       std::snprintf(ratio, sizeof ratio, "%.1f×", ref->c.cpu / b->c.cpu);
       line << ' ' << ratio << " |\n";
-      (size ? size_row : md_rows) += line.str();
+      (size || study_only ? size_row : md_rows) += line.str();
     }
     md << md_rows << "| **sum of the numerical knobs** (an upper estimate: their errors need not add) | |";
     for (int k = 0; k < n_constants; ++k) md << ' ' << readable_deviation(total[k], k) << " |";
