@@ -155,7 +155,9 @@ examples::probed_state<S> run_state(setting const& st, examples::lab_preset cons
   double const c0 = examples::process_cpu_seconds();
   auto sim = make_simulation<S, Integrator, Overlap>(smp, prm);
   double const build = examples::process_cpu_seconds() - c0;  // the simulation's construction counts as preparation
-  auto r = examples::prepare_and_probe(sim, p, S(qp) * p, prm, st.directions, S(preset.magnitude), threads);
+  // A setting at 20×20 runs for minutes: its ramps and probes are counted on stderr.
+  auto r = examples::prepare_and_probe(sim, p, S(qp) * p, prm, st.directions, S(preset.magnitude), threads,
+                                       "tradeoffs " + st.knob + " " + st.label);
   r.prep_cpu += build;
   return r;
 }
