@@ -23,15 +23,27 @@ set xlabel "CPU seconds (two preparations and their probes)"
 set ylabel "deviation"
 set key bottom left box opaque font ",9"
 do for [c=1:6] {
+  set autoscale xy  # stats reads within the current ranges: a previous empty panel's must not clip it
   stats spread_file skip 1 u c nooutput
   sd = STATS_max
   set title word(titles, c)
   col = 22 + c
+  # A panel where no setting deviates from its reference (N0 at 20x20: no knob adds or removes a contact) has no
+  # point to autoscale on: it gets fixed ranges and says why it is empty.
+  stats data skip 1 u (column(col) > 0 ? 1 : 0) nooutput
+  empty = (STATS_sum == 0)
+  if (empty) {
+    stats data skip 1 u 14 nooutput
+    set xrange [STATS_min / 1.5 : STATS_max * 1.5]
+    set yrange [1e-12 : (sd > 0 ? 10 * sd : 1)]
+    set label 2 "every setting equals its reference" at graph 0.5, graph 0.5 center front
+  }
   set arrow 1 from graph 0, first sd to graph 1, first sd nohead dt 2 lw 2 lc rgb "black" front
   set label 1 "seed spread" at graph 0.98, first sd right offset 0, 0.6 front
   plot for [k=1:words(knobs)] data skip 1 u (strcol(1) eq word(knobs, k) && column(col) > 0 ? $14 : 1/0):(column(col) > 0 ? column(col) : 1/0) \
          w lp pt (k + 4) ps 1.3 lw 2 t word(knobs, k)
   unset arrow 1
   unset label 1
+  unset label 2
 }
 unset multiplot
