@@ -44,8 +44,18 @@ for name in "${names[@]}"; do
   rm -f "$dest/comparisons.tsv"
   members=""
   for r in "${roots[@]}"; do members+="${members:+, }\"$r/$name/summary.json\""; done
+  # The preset, carried over so that scripts/report.sh finds the expected-error table of this fidelity; the seeds of
+  # one ensemble must share it.
+  fidelity=""
+  for r in "${roots[@]}"; do
+    f="$(sed -n 's/.*"fidelity":"\([a-z]*\)".*/\1/p' "$r/$name/summary.json" | head -n 1)"
+    [[ -z "$fidelity" || -z "$f" || "$f" == "$fidelity" ]] ||
+      die "$r/$name/summary.json is of the $f preset, ${roots[0]}/$name/summary.json of $fidelity: one ensemble, one preset"
+    [[ -n "$f" ]] && fidelity="$f"
+  done
+  header="\"example\": \"$name\", ${fidelity:+\"fidelity\":\"$fidelity\", }\"ensemble\": {\"seeds\": $n, \"members\": [$members]}"
   if [[ ! -f "${roots[0]}/$name/comparisons.tsv" ]]; then
-    printf '{"example": "%s", "ensemble": {"seeds": %d, "members": [%s]}}\n' "$name" "$n" "$members" >"$dest/summary.json"
+    printf '{%s}\n' "$header" >"$dest/summary.json"
     continue
   fi
   tsvs=()
@@ -55,7 +65,7 @@ for name in "${names[@]}"; do
   done
   # One pass over the seeds' tables, in seed order; rows are keyed by id and kept in the order they first appear.
   awk -F '\t' -v OFS='\t' -v n="$n" -v tsv_out="$dest/comparisons.tsv" -v json_out="$dest/summary.json" \
-      -v name="$name" -v members="$members" '
+      -v name="$name" -v header="$header" '
     function fail(msg) { print "ensemble.sh: " FILENAME ": " msg > "/dev/stderr"; failed = 1; exit 1 }
     function isnum(v) { return v ~ /^[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?$/ }
     function jnum(v) { return isnum(v) ? v : "null" }
@@ -88,7 +98,7 @@ for name in "${names[@]}"; do
       if (failed) exit 1
       if (seed != n) { print "ensemble.sh: " name ": read " seed " tables, expected " n > "/dev/stderr"; exit 1 }
       printf "id\tclass\tquantity\tours\tpaper\ttolerance\tverdict\tlo\thi\tbasis\n" > tsv_out
-      printf "{\"example\": %s, \"ensemble\": {\"seeds\": %d, \"members\": [%s]},\n \"comparisons\": [", jstr(name), n, members > json_out
+      printf "{%s,\n \"comparisons\": [", header > json_out
       for (k = 1; k <= rows; ++k) {
         id = order[k]
         reached = 0; finite = 0; held = 0; sum = 0; values = ""; absent = 0

@@ -20,7 +20,7 @@ seed() {
     row a.limit measured "limit" "$3" 0.4 "0.3 to 0.5" "$(awk -v v="$3" 'BEGIN { print (v >= 0.3 && v <= 0.5) ? "MATCH" : "MISS" }')" 0.3 0.5 ""
     row a.rises measured "slope" 0.2 "rises" "> 0" "$4" nan nan ""
     row a.high measured "at 0.7" "$v4" 1 "±0.5" "$5" 0.5 1.5 "did not relax"
-  } | example "$work/seeds/$1" fig_a
+  } | example "$work/seeds/$1" fig_a "${6:-quick}"
   { header; row b.diag diagnostic "RMS" 0.1 "small" "< 0.15" MATCH nan nan "residual"; } | example "$work/seeds/$1" fig_b
 }
 # The best seed (1) matches the limit; the mean does not. The rule holds in 2 of 3; the state is reached in 2 of 3.
@@ -46,6 +46,10 @@ bash "$repo/scripts/report.sh" "$merged" "--seeds 3" >/dev/null 2>"$work/err" ||
 grep -q '"measured": {"match": 3, "miss": 1, "not_reached": 0}' "$merged/summary.json" ||
   fail "wrong totals of the merged tree: $(grep '"measured"' "$merged/summary.json")"
 grep -q 'An ensemble of 3 seeds' "$merged/report.md" || fail "report.md does not say that it shows an ensemble"
+# The preset is carried into the merged tree, so that the report states the preset's expected error.
+grep -q '"fidelity":"quick"' "$merged/fig_a/summary.json" || fail "fig_a: the merged summary.json does not name the preset"
+grep -q 'from docs/figures/tradeoffs/expected_error-quick.md' "$merged/report.md" ||
+  fail "report.md of the ensemble does not state the quick preset's expected error"
 
 # A state reached in fewer than half of the seeds is NOT REACHED.
 seed 3 6.1 0.10 MATCH "NOT REACHED"
@@ -77,4 +81,11 @@ if bash "$repo/scripts/ensemble.sh" "$merged" "$work/seeds/1" "$work/seeds/2" "$
   fail "a seed without fig_b was merged"
 fi
 grep -q "seeds/2/fig_b/summary.json is missing" "$work/err" || fail "no message naming the missing file: $(cat "$work/err")"
-echo "check_ensemble: all 5 cases behave"
+# Seeds of different presets are not one ensemble.
+seed 2 6.0 0.10 MISS "NOT REACHED"
+seed 3 6.1 0.10 MATCH MATCH full
+if bash "$repo/scripts/ensemble.sh" "$merged" "$work/seeds/1" "$work/seeds/2" "$work/seeds/3" 2>"$work/err"; then
+  fail "seeds of the quick and the full preset were merged"
+fi
+grep -q "seeds/3/fig_a/summary.json is of the full preset" "$work/err" || fail "no message naming the preset: $(cat "$work/err")"
+echo "check_ensemble: all 6 cases behave"
