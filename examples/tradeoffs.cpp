@@ -290,8 +290,8 @@ bool read_cache(fs::path const& file, std::string const& key, run_outcome& o) {
 enum class study { smoke, quick, full };
 
 /// The knobs and their settings around the baseline. The reference of each knob is its most accurate setting this
-/// machine affords in minutes (scalar and overlap: the baseline itself; seed: none, it gives the spread). An empty
-/// list leaves the knob out of the study.
+/// machine affords in minutes (scalar and overlap: the baseline itself; seed: none, it gives the spread). The full
+/// study leaves out the knobs that are measured elsewhere at 20×20 (each says where).
 std::vector<setting> make_settings(study which, setting const& base) {
   std::vector<setting> s;
   auto add = [&](std::string knob, std::string label, auto&& change, bool reference = false) {

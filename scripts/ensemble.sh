@@ -50,7 +50,7 @@ for name in "${names[@]}"; do
   for r in "${roots[@]}"; do
     f="$(sed -n 's/.*"fidelity":"\([a-z]*\)".*/\1/p' "$r/$name/summary.json" | head -n 1)"
     [[ -z "$fidelity" || -z "$f" || "$f" == "$fidelity" ]] ||
-      die "$r/$name/summary.json is of the $f preset, ${roots[0]}/$name/summary.json of $fidelity: one ensemble, one preset"
+      die "$r/$name/summary.json is of the $f preset, an earlier seed's of $fidelity: one ensemble, one preset"
     [[ -n "$f" ]] && fidelity="$f"
   done
   header="\"example\": \"$name\", ${fidelity:+\"fidelity\":\"$fidelity\", }\"ensemble\": {\"seeds\": $n, \"members\": [$members]}"
