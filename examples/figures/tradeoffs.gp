@@ -37,6 +37,10 @@ do for [c=1:6] {
     set xrange [STATS_min / 1.5 : STATS_max * 1.5]
     set yrange [1e-12 : (sd > 0 ? 10 * sd : 1)]
     set label 2 "every setting equals its reference" at graph 0.5, graph 0.5 center front
+  } else {
+    # The seed-spread line must fall inside the panel even when every deviation is far below it.
+    stats data skip 1 u (column(col) > 0 ? column(col) : 1/0) nooutput
+    set yrange [* : 3 * (sd > STATS_max ? sd : STATS_max)]
   }
   set arrow 1 from graph 0, first sd to graph 1, first sd nohead dt 2 lw 2 lc rgb "black" front
   set label 1 "seed spread" at graph 0.98, first sd right offset 0, 0.6 front
