@@ -314,7 +314,7 @@ static int run_example(int argc, char** argv) {
   // At full fidelity the check of the preset's α4 probes 12 directions, a third of the preset's cost: from 12 to 36
   // directions E, ν, h change by ≤ 0.02 % and φ by 0.7° at quick fidelity (docs/tradeoffs.md), well inside the
   // criterion's 5 % (2.9° for φ, ψ).
-  if (directions == 0 && opt.fidelity == "full") directions = 12;
+  if (directions == 0 && opt.fidelity == "full") directions = examples::study_directions;
   if (directions > 0) preset.directions = directions;
   if (alpha4s.empty())
     alpha4s = opt.smoke() ? std::vector<double>{10, 20}

@@ -307,7 +307,7 @@ std::string num(double v, char const* spec) {
 int run_example(int argc, char** argv) {
   std::string runs_text;
   bool runs_given = false;
-  std::size_t directions = 12;
+  std::size_t directions = examples::study_directions;
   std::vector<char*> rest{argv[0]};
   for (int i = 1; i < argc; ++i) {
     std::string const a = argv[i];

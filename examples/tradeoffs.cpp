@@ -407,7 +407,7 @@ static int run_example(int argc, char** argv) {
   base.alpha4 = preset.protocol.alpha4;
   // At full every knob but the directions runs at 12 directions (a third of the cost of the preset's 36; no knob but
   // the directions depends on them), and the preset's 36 is the directions knob's reference.
-  base.directions = which == study::full ? std::size_t(12) : preset.directions;
+  base.directions = which == study::full ? examples::study_directions : preset.directions;
   base.seed = opt.seed;
   auto settings = make_settings(which, base);
   static char const* const all_knobs[] = {"dt", "integrator", "alpha4", "relaxation", "directions",

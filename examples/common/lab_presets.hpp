@@ -19,6 +19,11 @@ namespace examples {
 /// The loading time of the full preset: the α4 ladder of rate_check at 20×20 (docs/reproduction.md "Presets").
 inline constexpr double full_alpha4 = 200;
 
+/// The probe directions of the studies that measure a few states in many settings (rate_check at full, size_study,
+/// tradeoffs at full): a third of the full preset's 36. What 12 changes against 36 is measured at 10×10 and at 20×20
+/// (docs/tradeoffs.md): φ, ψ by ≤ 0.7°, h by ≤ 1.7 %.
+inline constexpr std::size_t study_directions = 12;
+
 struct lab_preset {
   std::string fidelity;
   int lattice = 10;                   ///< the sample is lattice × lattice Voronoi polygons
