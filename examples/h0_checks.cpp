@@ -6,11 +6,17 @@
 //       definition (1/h = max over the circle of |dε^p|/|dσ|, plastic_from_envelope on N directions at 1 kPa);
 //   (b) n_s at the Coulomb tolerances 1e-9, 1e-3, 1e-2 of μ·F_n^e (and the law's flag), over all polygons and over
 //       the interior ones, with the h0 each n_s implies through ln h = ln h0 − n_s/n0 at n0 = 0.071;
-//   (c) all of it again with the literal Θ-gate reading of Eq. (friction) (states prepared with that reading);
-//   (d) at 10×10 (quick) or 20×20 (paper fidelity or --side 20; α4 = 100 either way, not the paper's 10⁴).
-// Writes h0_sweep.csv, h0_circle.csv, h0_sliding.csv, h0_table.csv and summary.json into --out; progress on stderr.
-// Extra options (handled before the common parser): --side N (lattice N×N), --circle N (directions of the circle;
-// default smoke 5, quick and paper 12), --readings return_mapping,theta_gate (which readings to run, in that order).
+//   (c) all of it again for each model variant (`variants` below: the literal Θ-gate of Eq. friction, the Coulomb
+//       bound on the total forces, no tangential dashpot, the two literal readings of γb, the boundary damping per
+//       segment, a 100× stricter relaxation), states prepared with the variant;
+//   (d) for each, h from the strain of the interior polygons only (strain_gauge::interior_of) beside the contour's,
+//       and the probes whose contour changed its topology;
+//   (e) the slip of one contact on a load–unload cycle under each reading of Eq. (friction) (h0_contact_cycle.csv);
+//   at 10×10 (quick) or 20×20 (paper fidelity or --side 20; α4 = 100 either way, not the paper's 10⁴).
+// Writes h0_sweep.csv, h0_circle.csv, h0_sliding.csv, h0_table.csv, h0_contact_cycle.csv and summary.json into
+// --out; progress on stderr. Extra options (handled before the common parser): --side N (lattice N×N), --circle N
+// (directions of the circle; default smoke 5, quick and paper 12), --variants a,b,... (which variants, in that
+// order; default all at quick and paper, the four at the preset's Δt at smoke).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -30,6 +36,7 @@
 #include "common/state_grid.hpp"
 #include "polygrain/analysis/boundary_stress.hpp"
 #include "polygrain/analysis/contact_statistics.hpp"
+#include "polygrain/contact/cundall_strack.hpp"
 #include "polygrain/contact/friction_reading.hpp"
 #include "polygrain/io/csv_writer.hpp"
 #include "polygrain/io/json_writer.hpp"
@@ -60,7 +67,47 @@ constexpr double tolerances[] = {1e-9, 1e-3, 1e-2};  // Coulomb tolerances of th
 constexpr double n0_ours = 0.071;
 constexpr double h0_paper = 80e9;                    // the paper's h0 (Pa)
 
-char const* name_of(friction_reading r) { return r == friction_reading::theta_gate ? "theta_gate" : "return_mapping"; }
+/// One model variant: a named change of the protocol parameters, everything else at the preset's values. Each is an
+/// alternative reading the paper leaves open (docs/model.md), measured for its effect on h, never a new default.
+struct variant {
+  char const* name;
+  char const* what;
+  bool sweep;  ///< also run the |dσ| sweep (the reference, the Θ-gate, the strict relaxation; others: the circle)
+  bool smoke;  ///< part of the smoke default (runs at the preset's Δt)
+  void (*apply)(protocol::protocol_parameters<double>&);
+};
+
+variant const variants[] = {
+    {"return_mapping", "the reference: the library's defaults", true, true, [](auto&) {}},
+    {"theta_gate", "Eq. (friction) read literally: the Θ-gate (docs/model.md erratum 14)", true, true,
+     [](auto& p) { p.material.friction = friction_reading::theta_gate; }},
+    {"total_bound", "Coulomb bound on the total forces |ft| <= mu max(fn, 0), dashpots included (§1.4)", false, true,
+     [](auto& p) { p.material.bound_total_force = true; }},
+    // α2 must be finite (paper_law_parameters): 1e9 makes γt = 1e-9/t_s, no dashpot to any measurable extent.
+    {"no_tangential_damping", "no tangential dashpot: gamma_t = 1e-9/t_s (alpha2 = 1e9)", false, false,
+     [](auto& p) { p.material.alpha2 = 1e9; }},
+    // γb·Δt must stay well below the velocity-Verlet damping limit 2: 1000/t_s needs Δt = 0.001 t_s (20x the cost).
+    {"gamma_b_1000", "alpha3 = t_b/t_s = 0.001 read as gamma_b = 1000/t_s (erratum 5), at dt = 0.001 t_s", false,
+     false, [](auto& p) { p.gamma_b = 1000, p.dt = 0.001; }},
+    {"gamma_b_0.001", "alpha3 read as gamma_b = 0.001/t_s (erratum 5)", false, false, [](auto& p) { p.gamma_b = 1e-3; }},
+    {"per_segment", "boundary damping once per contour segment, the literal Eq. (fbound) (erratum 26)", false, true,
+     [](auto& p) { p.damping = polygrain::boundary::boundary_damping::per_segment; }},
+    // With the sweep: the relaxation end point is the candidate for the amplitude dependence of h at θ = 270°.
+    {"drift_1e-11", "relaxation end point 100x stricter: strain drift 1e-11 per window, unbalanced force 1e-7",
+     true, false, [](auto& p) { p.relaxation.strain_drift = 1e-11, p.relaxation.unbalanced_force = 1e-7; }},
+};
+
+variant const* find_variant(std::string const& name) {
+  for (auto const& v : variants)
+    if (name == v.name) return &v;
+  return nullptr;
+}
+
+std::string variant_names() {
+  std::string s;
+  for (auto const& v : variants) s += std::string(s.empty() ? "" : ", ") + v.name;
+  return s;
+}
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -69,15 +116,15 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 [[noreturn]] void bad_option(char const* program, std::string const& what) {
   std::fprintf(stderr,
                "%s: %s\nextra options: --side N (lattice N x N, N >= 3), --circle N (directions, >= 5), "
-               "--readings return_mapping,theta_gate\n",
-               program, what.c_str());
+               "--variants a,b,... (of: %s)\n",
+               program, what.c_str(), variant_names().c_str());
   std::exit(2);
 }
 
 struct extra_options {
   int side = 0;            ///< 0: the fidelity's (smoke 5, quick 10, paper 20)
   std::size_t circle = 0;  ///< 0: the preset's directions (smoke 6, quick and paper 12)
-  std::vector<friction_reading> readings{friction_reading::return_mapping, friction_reading::theta_gate};
+  std::vector<variant const*> chosen;  ///< empty: the default of the fidelity
 };
 
 struct state_spec {
@@ -100,7 +147,7 @@ struct sweep_entry {
 };
 
 struct state_run {
-  friction_reading reading{};
+  variant const* model = nullptr;
   state_spec spec{};
   protocol::preparation_report<double> prep;
   double prep_wall = 0, probe_wall = 0;
@@ -110,8 +157,11 @@ struct state_run {
   std::vector<sweep_entry> sweep;
   std::vector<sliding_count> sliding;
   examples::plastic_state plastic;  ///< the circle's analysis (full circle and loading branch)
+  examples::plastic_state interior;  ///< the same from the interior polygons' strain gauge
   bool plastic_ok = false;
+  std::size_t changed_probes = 0, contour_changes = 0;  ///< circle probes whose contour changed topology; total changes
   std::string note;
+  std::string failure;  ///< non-empty: the preparation stopped with this numerical_error (no probes)
 };
 
 extra_options parse_extra(int& argc, char** argv, std::vector<char*>& rest) {
@@ -119,22 +169,19 @@ extra_options parse_extra(int& argc, char** argv, std::vector<char*>& rest) {
   rest.assign(argv, argv + 1);
   for (int i = 1; i < argc; ++i) {
     std::string const arg = argv[i];
-    if (arg == "--side" || arg == "--circle" || arg == "--readings") {
+    if (arg == "--side" || arg == "--circle" || arg == "--variants") {
       if (i + 1 >= argc) bad_option(argv[0], "option " + arg + " needs a value");
       std::string const v = argv[++i];
-      if (arg == "--readings") {
-        x.readings.clear();
+      if (arg == "--variants") {
+        x.chosen.clear();
         std::stringstream ss(v);
         std::string item;
         while (std::getline(ss, item, ',')) {
-          if (item == "return_mapping")
-            x.readings.push_back(friction_reading::return_mapping);
-          else if (item == "theta_gate")
-            x.readings.push_back(friction_reading::theta_gate);
-          else
-            bad_option(argv[0], "--readings expects return_mapping and/or theta_gate, got '" + item + "'");
+          auto const* found = find_variant(item);
+          if (!found) bad_option(argv[0], "--variants: unknown variant '" + item + "'");
+          x.chosen.push_back(found);
         }
-        if (x.readings.empty()) bad_option(argv[0], "--readings needs at least one reading");
+        if (x.chosen.empty()) bad_option(argv[0], "--variants needs at least one variant");
         continue;
       }
       char* end = nullptr;
@@ -179,18 +226,39 @@ struct h_values {
          raw_loading = not_a_number;
 };
 
-h_values h_of(state_run const& s) {
+h_values h_of(examples::plastic_state const& p) {
   h_values h;
-  if (s.plastic.analysed) {
-    h.raw_full = s.plastic.plastic.raw.h;
-    h.interpolated_full = s.plastic.plastic.interpolated.h;
-    h.fit_full = s.plastic.plastic.fit.h;
+  if (p.analysed) {
+    h.raw_full = p.plastic.raw.h;
+    h.interpolated_full = p.plastic.interpolated.h;
+    h.fit_full = p.plastic.fit.h;
   }
-  if (s.plastic.loading_ok) {
-    h.fit_loading = s.plastic.loading.fit.h;
-    h.raw_loading = s.plastic.loading.raw.h;
+  if (p.loading_ok) {
+    h.fit_loading = p.loading.fit.h;
+    h.raw_loading = p.loading.raw.h;
   }
   return h;
+}
+h_values h_of(state_run const& s) { return h_of(s.plastic); }
+
+/// |dε^p| of the interior gauge over the contour's, at the circle probe nearest θ = 90° (NaN if not measured).
+double interior_share_90(state_run const& s) {
+  auto const& probes = s.grid.probes;
+  if (probes.empty()) return not_a_number;
+  auto const nearest = std::min_element(probes.begin(), probes.end(), [](auto const& a, auto const& b) {
+    return std::abs(a.theta - 90) < std::abs(b.theta - 90);
+  });
+  return nearest->interior_plastic.magnitude() / nearest->plastic.magnitude();
+}
+
+/// The probes of a grid state with the interior gauge's strains in place of the contour's (for plastic_states).
+examples::grid_state with_interior_strains(examples::grid_state g) {
+  for (auto& pr : g.probes) {
+    pr.total = pr.interior_total;
+    pr.plastic = pr.interior_plastic;
+    pr.elastic = {pr.total.de - pr.plastic.de, pr.total.dgamma - pr.plastic.dgamma, pr.total.d12 - pr.plastic.d12};
+  }
+  return g;
 }
 
 double sweep_h(state_run const& s, sweep_entry const& e) {
@@ -212,16 +280,56 @@ std::string criterion_name(double tol) {
   return b;
 }
 
+/// One contact, the tangential spring alone (contact::cundall_strack) at a constant elastic normal force F: from an
+/// elastic displacement Δx0 = preload·U_c (U_c = μF/kt, where sliding starts), the tangential displacement goes
+/// 0 → U → 0 in 2·steps equal steps. A probe does this to a contact at a fraction of U_c (|dσ|/σ ~ 1/160).
+struct cycle_row {
+  friction_reading reading{};
+  double preload = 0, amplitude = 0;  ///< Δx0/U_c and U/U_c
+  double net_slip = 0;                ///< displacement not carried back elastically, −(Δx_end − Δx0), over U
+  double travelled_slip = 0;          ///< Σ |v dt − dΔx| over the cycle, over U
+  double force_change = 0;            ///< kt(Δx_end − Δx0)/(μF): the tangential force the cycle leaves
+};
+
+std::vector<cycle_row> contact_cycles(polygrain::contact::paper_law_parameters<double> const& m) {
+  std::vector<cycle_row> out;
+  double const fn = 1.0, steps = 1000;
+  double const u_c = m.mu * fn / m.kt();
+  for (auto const reading : {friction_reading::return_mapping, friction_reading::theta_gate})
+    for (double preload : {0.0, 0.5, 0.9, 0.99, 0.999})
+      for (double amplitude : {1e-3, 1e-2, 1e-1, 1.0, 3.0}) {
+        polygrain::contact::cundall_strack<double> const spring(m.kt(), m.mu, reading);
+        polygrain::contact::cundall_strack<double>::history_type h{preload * u_c};
+        polygrain::contact::contact_geometry<double> const g{};
+        double const du = amplitude * u_c / steps, x0 = h.xi_t;
+        double travelled = 0;
+        for (int leg = 0; leg < 2; ++leg)
+          for (int k = 0; k < int(steps); ++k) {
+            polygrain::contact::contact_kinematics<double> kin{};
+            kin.vt = leg == 0 ? du : -du;  // dt = 1
+            polygrain::contact::contact_force<double> f{};
+            f.fn = f.fn_elastic = fn;
+            double const before = h.xi_t;
+            spring.contribute(g, kin, h, 1.0, f);
+            travelled += std::abs(kin.vt - (h.xi_t - before));
+          }
+        double const u = amplitude * u_c;
+        out.push_back({reading, preload, amplitude, -(h.xi_t - x0) / u, travelled / u,
+                       m.kt() * (h.xi_t - x0) / (m.mu * fn)});
+      }
+  return out;
+}
+
 void write_outputs(examples::example_options const& opt, examples::lab_preset const& preset, extra_options const& x,
                    std::size_t circle, std::vector<state_run> const& runs, double wall, bool complete) {
   {
     polygrain::io::csv_writer c((opt.out / "h0_sweep.csv").string(),
-                                {"reading", "state", "theta", "dsigma_Pa", "de", "dgamma", "de_p", "dgamma_p",
+                                {"variant", "state", "theta", "dsigma_Pa", "de", "dgamma", "de_p", "dgamma_p",
                                  "total_per_Pa", "plastic_per_Pa", "h_theta_Pa", "converged"});
     for (auto const& s : runs)
       for (auto const& e : s.sweep) {
         auto const& pr = s.probes[e.probe];
-        c.row(name_of(s.reading), s.spec.name, e.theta, e.magnitude, pr.total.de, pr.total.dgamma, pr.plastic.de,
+        c.row(s.model->name, s.spec.name, e.theta, e.magnitude, pr.total.de, pr.total.dgamma, pr.plastic.de,
               pr.plastic.dgamma, pr.total.magnitude() / e.magnitude, pr.plastic.magnitude() / e.magnitude,
               sweep_h(s, e), int(pr.converged()));
       }
@@ -229,23 +337,26 @@ void write_outputs(examples::example_options const& opt, examples::lab_preset co
   {
     polygrain::io::csv_writer c(
         (opt.out / "h0_circle.csv").string(),
-        {"reading", "state", "theta", "dsigma_Pa", "de", "dgamma", "de_p", "dgamma_p", "plastic_per_Pa", "converged"});
+        {"variant", "state", "theta", "dsigma_Pa", "de", "dgamma", "de_p", "dgamma_p", "plastic_per_Pa", "converged",
+         "interior_de", "interior_dgamma", "interior_de_p", "interior_dgamma_p", "contour_changes"});
     for (auto const& s : runs)
       for (auto const& pr : s.grid.probes)
-        c.row(name_of(s.reading), s.spec.name, pr.theta, pr.dsigma.magnitude(), pr.total.de, pr.total.dgamma,
-              pr.plastic.de, pr.plastic.dgamma, pr.plastic.magnitude() / pr.dsigma.magnitude(), int(pr.converged()));
+        c.row(s.model->name, s.spec.name, pr.theta, pr.dsigma.magnitude(), pr.total.de, pr.total.dgamma,
+              pr.plastic.de, pr.plastic.dgamma, pr.plastic.magnitude() / pr.dsigma.magnitude(), int(pr.converged()),
+              pr.interior_total.de, pr.interior_total.dgamma, pr.interior_plastic.de, pr.interior_plastic.dgamma,
+              pr.contour_changes);
   }
   {
     // h0 implied by each n_s: a state on the line ln h = ln h0 − n_s/n0 gives h0 = h·exp(n_s/n0) (n0 = 0.071), and
     // a uniform change of n_s from the law's flag to this criterion scales the fitted h0 by exp(Δn_s/n0).
     polygrain::io::csv_writer c((opt.out / "h0_sliding.csv").string(),
-                                {"reading", "state", "criterion", "tolerance", "population", "contact_ends",
+                                {"variant", "state", "criterion", "tolerance", "population", "contact_ends",
                                  "sliding_ends", "n_s", "h_fit_loading_Pa", "h0_implied_Pa", "h0_factor_vs_flag"});
     for (auto const& s : runs) {
       double const h = h_of(s).fit_loading;
       for (auto const& k : s.sliding) {
         double const flag = sliding_of(s, not_a_number, k.interior);
-        c.row(name_of(s.reading), s.spec.name, criterion_name(k.tolerance), k.tolerance,
+        c.row(s.model->name, s.spec.name, criterion_name(k.tolerance), k.tolerance,
               k.interior ? "interior" : "all", k.ends, k.sliding_ends, k.n_s, h, h * std::exp(k.n_s / n0_ours),
               std::exp((k.n_s - flag) / n0_ours));
       }
@@ -253,20 +364,32 @@ void write_outputs(examples::example_options const& opt, examples::lab_preset co
   }
   {
     polygrain::io::csv_writer c((opt.out / "h0_table.csv").string(),
-                                {"reading", "state", "relaxed", "probes_converged", "probes", "h_raw_full_Pa",
+                                {"variant", "state", "relaxed", "probes_converged", "probes", "h_raw_full_Pa",
                                  "h_interpolated_full_Pa", "h_fit_full_Pa", "h_fit_loading_Pa", "h_raw_loading_Pa",
-                                 "h90_1kPa_Pa", "n_s_flag_interior", "prep_wall_s", "probe_wall_s"});
+                                 "h90_1kPa_Pa", "n_s_flag_interior", "h_fit_loading_interior_gauge_Pa",
+                                 "h_raw_full_interior_gauge_Pa", "interior_plastic_share_90", "probes_contour_changed",
+                                 "contour_changes", "prep_wall_s", "probe_wall_s"});
     for (auto const& s : runs) {
       auto const h = h_of(s);
+      auto const hi = h_of(s.interior);
       std::size_t conv = 0;
       for (auto const& pr : s.probes) conv += pr.converged() ? 1 : 0;
       double h90 = not_a_number;
       for (auto const& e : s.sweep)
         if (e.theta == 90 && e.magnitude == 1e3) h90 = sweep_h(s, e);
-      c.row(name_of(s.reading), s.spec.name, int(s.prep.relaxation.converged), conv, s.probes.size(), h.raw_full,
+      c.row(s.model->name, s.spec.name, int(s.prep.relaxation.converged), conv, s.probes.size(), h.raw_full,
             h.interpolated_full, h.fit_full, h.fit_loading, h.raw_loading, h90, sliding_of(s, not_a_number, true),
-            s.prep_wall, s.probe_wall);
+            hi.fit_loading, hi.raw_full, interior_share_90(s), s.changed_probes, s.contour_changes, s.prep_wall,
+            s.probe_wall);
     }
+  }
+  {
+    polygrain::io::csv_writer c((opt.out / "h0_contact_cycle.csv").string(),
+                                {"reading", "preload_of_cap", "amplitude_of_cap_displacement", "net_slip_of_amplitude",
+                                 "travelled_slip_of_amplitude", "residual_force_of_cap"});
+    for (auto const& r : contact_cycles(preset.protocol.material))
+      c.row(r.reading == friction_reading::theta_gate ? "theta_gate" : "return_mapping", r.preload, r.amplitude,
+            r.net_slip, r.travelled_slip, r.force_change);
   }
   std::ofstream js(opt.out / "summary.json");
   polygrain::io::json_writer j(js);
@@ -283,7 +406,8 @@ void write_outputs(examples::example_options const& opt, examples::lab_preset co
   for (auto const& s : runs) {
     auto const h = h_of(s);
     j.begin_object()
-        .member("reading", name_of(s.reading))
+        .member("variant", s.model->name)
+        .member("variant_description", s.model->what)
         .member("state", s.spec.name)
         .member("p_Pa", s.spec.p)
         .member("q_Pa", s.spec.q)
@@ -302,6 +426,11 @@ void write_outputs(examples::example_options const& opt, examples::lab_preset co
         .member("phi_fit_loading_branch_deg", s.plastic.loading_ok ? s.plastic.loading.fit.phi : not_a_number)
         .member("phi_raw_full_circle_deg", s.plastic.analysed ? s.plastic.plastic.raw.phi : not_a_number)
         .member("lobe_ratio", s.plastic.lobe_ratio)
+        .member("h_fit_loading_branch_interior_gauge_Pa", h_of(s.interior).fit_loading)
+        .member("h_raw_full_circle_interior_gauge_Pa", h_of(s.interior).raw_full)
+        .member("interior_plastic_share_90", interior_share_90(s))
+        .member("circle_probes_contour_changed", static_cast<unsigned long long>(s.changed_probes))
+        .member("circle_contour_changes", static_cast<unsigned long long>(s.contour_changes))
         .member("note", s.note + (s.plastic.note.empty() ? "" : "; " + s.plastic.note));
     j.key("sweep").begin_array();
     for (auto const& e : s.sweep) {
@@ -358,25 +487,35 @@ static int run_example(int argc, char** argv) {
   std::fprintf(stderr, "h0_checks: %dx%d, seed %llu, alpha4 = %g, %zu circle directions, %u thread(s)\n",
                preset.lattice, preset.lattice, preset.seed, preset.protocol.alpha4, circle, opt.threads);
 
+  std::vector<variant const*> chosen = x.chosen;
+  if (chosen.empty())
+    for (auto const& v : variants)
+      if (!opt.smoke() || v.smoke) chosen.push_back(&v);
   std::vector<state_run> runs;
-  for (auto const reading : x.readings) {
+  for (auto const* model : chosen) {
     auto prm = preset.protocol;
-    prm.material.friction = reading;
+    model->apply(prm);
     auto const sample = preset.sample();
     std::vector<state_run> batch(std::size(states));
     std::vector<sim_t> sims;
     for (std::size_t s = 0; s < batch.size(); ++s) {
-      batch[s].reading = reading;
+      batch[s].model = model;
       batch[s].spec = states[s];
       sims.push_back(protocol::make_lab_simulation(sample, prm));
     }
     // 1. The references, in parallel.
     double stages = 0;
     for (auto const& st : states) stages += double(protocol::preparation_stages(st.p, st.q, prm));
-    polygrain::io::progress_meter prep(std::string("h0_checks: ") + name_of(reading) + ": preparing", stages);
+    polygrain::io::progress_meter prep(std::string("h0_checks: ") + model->name + ": preparing", stages);
     protocol::parallel_for(batch.size(), opt.threads, [&](std::size_t s) {
       auto const t0 = std::chrono::steady_clock::now();
-      batch[s].prep = protocol::prepare_state(sims[s], states[s].p, states[s].q, prm, &prep);
+      // A variant can break the sample (an unstable damping, say): that state is then reported as failed, with
+      // the reason, and the other states and variants go on.
+      try {
+        batch[s].prep = protocol::prepare_state(sims[s], states[s].p, states[s].q, prm, &prep);
+      } catch (polygrain::numerical_error const& e) {
+        batch[s].failure = e.what();
+      }
       batch[s].prep_wall = seconds_since(t0);
     });
     prep.finish();
@@ -389,6 +528,10 @@ static int run_example(int argc, char** argv) {
     auto const thetas = protocol::probe_directions<double>(circle);
     for (std::size_t s = 0; s < batch.size(); ++s) {
       auto& b = batch[s];
+      if (!b.failure.empty()) {
+        b.note = "the preparation failed: " + b.failure;
+        continue;
+      }
       auto const& load = sims[s].boundary().load();
       auto const sigma = analysis::boundary_stress(load.points, load.forces, load.area);
       b.sigma11 = sigma(0, 0);
@@ -402,27 +545,35 @@ static int run_example(int argc, char** argv) {
       if (!b.grid.relaxed) b.note = "the reference did not relax (probed anyway, flagged)";
       std::size_t k = 0;
       for (double t : thetas) tasks.push_back({s, t, 1e3}), ++k;
-      for (double t : opt.smoke() ? sweep_thetas_smoke : sweep_thetas_full)
-        for (double m : opt.smoke() ? magnitudes_smoke : magnitudes_full) {
-          std::size_t found = k;
-          for (std::size_t c = 0; c < thetas.size(); ++c)
-            if (m == 1e3 && std::abs(thetas[c] - t) < 1e-9) found = c;
-          if (found == k) tasks.push_back({s, t, m}), ++k;
-          b.sweep.push_back({t, m, found});
-        }
+      if (model->sweep)
+        for (double t : opt.smoke() ? sweep_thetas_smoke : sweep_thetas_full)
+          for (double m : opt.smoke() ? magnitudes_smoke : magnitudes_full) {
+            std::size_t found = k;
+            for (std::size_t c = 0; c < thetas.size(); ++c)
+              if (m == 1e3 && std::abs(thetas[c] - t) < 1e-9) found = c;
+            if (found == k) tasks.push_back({s, t, m}), ++k;
+            b.sweep.push_back({t, m, found});
+          }
       b.probes.resize(k);
     }
     std::vector<std::size_t> first(batch.size(), tasks.size());
     for (std::size_t k = tasks.size(); k-- > 0;) first[tasks[k].state] = k;
     std::vector<double> task_wall(tasks.size(), 0);
-    polygrain::io::progress_meter probes(std::string("h0_checks: ") + name_of(reading) + ": probes",
+    polygrain::io::progress_meter probes(std::string("h0_checks: ") + model->name + ": probes",
                                          double(tasks.size()));
     protocol::parallel_for(tasks.size(), opt.threads, [&](std::size_t k) {
       auto const t0 = std::chrono::steady_clock::now();
       auto const& t = tasks[k];
       auto const& ref = states[t.state];
-      batch[t.state].probes[k - first[t.state]] = protocol::bardet_probe(
-          sims[t.state], protocol::reference_stress<double>{ref.p + ref.q, ref.p - ref.q}, t.theta, t.magnitude, prm);
+      auto& slot = batch[t.state].probes[k - first[t.state]];
+      try {
+        slot = protocol::bardet_probe(sims[t.state], protocol::reference_stress<double>{ref.p + ref.q, ref.p - ref.q},
+                                      t.theta, t.magnitude, prm);
+      } catch (polygrain::numerical_error const&) {  // not converged, strains NaN: flagged in every output
+        slot.theta = t.theta;
+        slot.dsigma = protocol::stress_increment<double>::from_direction(t.theta, t.magnitude);
+        slot.total = slot.plastic = slot.elastic = {not_a_number, not_a_number, not_a_number};
+      }
       task_wall[k] = seconds_since(t0);
       probes.add(1);
     });
@@ -430,22 +581,37 @@ static int run_example(int argc, char** argv) {
     for (std::size_t k = 0; k < tasks.size(); ++k) batch[tasks[k].state].probe_wall += task_wall[k];
     // 3. The circle's analysis with the figures' own helper (full circle and loading branch; N0 from q = 0).
     std::vector<examples::grid_state> grid;
-    for (auto& b : batch) {
+    std::vector<std::size_t> in_grid;  // grid position -> batch index (a failed preparation has no probes)
+    for (std::size_t s = 0; s < batch.size(); ++s) {
+      auto& b = batch[s];
+      if (!b.failure.empty()) continue;
       b.grid.probes.assign(b.probes.begin(), b.probes.begin() + std::ptrdiff_t(circle));
       grid.push_back(b.grid);
+      in_grid.push_back(s);
     }
     auto const analysed = examples::plastic_states(grid);
-    for (std::size_t s = 0; s < batch.size() && s < analysed.size(); ++s) {
-      batch[s].plastic = analysed[s];
-      batch[s].plastic_ok = analysed[s].analysed;
+    for (auto& g : grid) g = with_interior_strains(std::move(g));
+    auto const interior = examples::plastic_states(grid);
+    for (std::size_t g = 0; g < in_grid.size() && g < analysed.size(); ++g) {
+      auto& b = batch[in_grid[g]];
+      b.plastic = analysed[g];
+      b.plastic_ok = analysed[g].analysed;
+      if (g < interior.size()) b.interior = interior[g];
+      for (auto const& pr : b.grid.probes) {
+        b.changed_probes += pr.contour_changes > 0 ? 1 : 0;
+        b.contour_changes += pr.contour_changes;
+      }
     }
     for (auto& b : batch) {
       auto const h = h_of(b);
       double const ns = sliding_of(b, not_a_number, true);
       std::fprintf(stderr,
                    "h0_checks: %s %s: relaxed %d; h = %.4g Pa (loading-branch fit), %.4g Pa (max over the full "
-                   "circle); n_s = %.4f (flag, interior); h(90 deg, 0.25/1/4 kPa) = ",
-                   name_of(reading), b.spec.name, int(b.grid.relaxed), h.fit_loading, h.raw_full, ns);
+                   "circle), interior gauge %.4g / %.4g Pa; n_s = %.4f (flag, interior); probes with a contour "
+                   "change %zu of %zu; h(90 deg, 0.25/1/4 kPa) = ",
+                   model->name, b.spec.name, int(b.grid.relaxed), h.fit_loading, h.raw_full,
+                   h_of(b.interior).fit_loading, h_of(b.interior).raw_full, ns, b.changed_probes,
+                   b.grid.probes.size());
       for (auto const& e : b.sweep)
         if (e.theta == 90 && (e.magnitude == 250 || e.magnitude == 1e3 || e.magnitude == 4e3))
           std::fprintf(stderr, "%.4g ", sweep_h(b, e));
@@ -457,7 +623,7 @@ static int run_example(int argc, char** argv) {
   double const wall = seconds_since(wall0);
   write_outputs(opt, preset, x, circle, runs, wall, true);
   bool finite = true;
-  for (auto const& s : runs) finite = finite && std::isfinite(h_of(s).raw_full);
+  for (auto const& s : runs) finite = finite && (!s.failure.empty() || std::isfinite(h_of(s).raw_full));
   std::fprintf(stderr, "h0_checks: done in %.1f s wall; outputs in %s\n", wall, opt.out.string().c_str());
   return finite ? 0 : 1;
 }

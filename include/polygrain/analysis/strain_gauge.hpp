@@ -3,8 +3,10 @@
 // Bagi boundary strain of any later state relative to it can be read off (docs/model.md §1.8).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -29,41 +31,29 @@ class strain_gauge {
  public:
   using point_type = vec2<S>;
 
-  /// The gauge of the current state of `sim` (any engine::simulation).
+  /// The gauge of the current state of `sim` (any engine::simulation): its external contour.
   template <class Sim>
   static strain_gauge of(Sim const& sim) {
-    auto const& b = sim.bodies();
-    std::size_t const n = sim.size();
-    std::vector<std::vector<point_type>> world(n);
-    std::vector<S> radius(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      auto const& shape = sim.shape_of(i);
-      world[i].resize(shape.size());
-      shape.to_world(b.x[i], b.theta[i], world[i].begin());
-      radius[i] = shape.radius();
-    }
-    std::vector<std::pair<std::size_t, std::size_t>> pairs;
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::size_t j = i + 1; j < n; ++j)
-        if ((b.x[i] - b.x[j]).squaredNorm() < (radius[i] + radius[j]) * (radius[i] + radius[j])) pairs.emplace_back(i, j);
-    auto const contour =
-        boundary::compute_external_contour<S>([&](std::size_t i) -> std::vector<point_type> const& { return world[i]; },
-                                              n, pairs);
-    strain_gauge g;
-    g.m_area = contour.area;
-    g.m_x = b.x;
-    g.m_theta = b.theta;
-    for (auto const& s : contour.segments) {
-      g.m_vectors.push_back(s.to - s.from);
-      g.m_branch.push_back(point_type((s.from + s.to) / 2 - b.x[s.owner]));
-      g.m_owner.push_back(s.owner);
-    }
-    return g;
+    return on_subset(sim, std::vector<bool>(sim.size(), true));
+  }
+
+  /// The gauge on the contour of the interior polygons: those that own no segment of the state's external contour
+  /// (the contour of `of(sim)` minus its owners). It measures the strain of the bulk without the boundary layer, so
+  /// a probe can tell how much of its plastic strain happens in the layer the stress is applied to (docs/protocol.md
+  /// "Strain gauges"). An empty gauge (valid() false; strain() NaN) when no polygon is interior, e.g. a 3×3 sample.
+  template <class Sim>
+  static strain_gauge interior_of(Sim const& sim) {
+    auto const outer = of(sim);
+    std::vector<bool> keep(sim.size(), true);
+    for (std::size_t i : outer.m_owner) keep[i] = false;
+    if (std::none_of(keep.begin(), keep.end(), [](bool k) { return k; })) return strain_gauge{};
+    return on_subset(sim, keep);
   }
 
   /// Bagi strain of `sim`'s current state relative to the reference (a 2×2 lab-frame tensor).
   template <class Sim>
   Eigen::Matrix<S, 2, 2> strain(Sim const& sim) const {
+    if (!valid()) return Eigen::Matrix<S, 2, 2>::Constant(std::numeric_limits<S>::quiet_NaN());
     auto const& b = sim.bodies();
     std::vector<point_type> du(m_owner.size());
     for (std::size_t k = 0; k < m_owner.size(); ++k) {
@@ -73,12 +63,51 @@ class strain_gauge {
     return bagi_strain<S>(m_vectors, du, m_area);
   }
 
+  /// False for the empty gauge of interior_of() on a sample without interior polygons.
+  bool valid() const noexcept { return !m_owner.empty(); }
   S area() const noexcept { return m_area; }
   std::size_t segments() const noexcept { return m_owner.size(); }
   /// The reference segments' owners (the polygons on the contour, with repetitions).
   std::vector<std::size_t> const& owners() const noexcept { return m_owner; }
 
  private:
+  // The external contour of the bodies i with keep[i] (the others are left out, as if removed from the sample).
+  template <class Sim>
+  static strain_gauge on_subset(Sim const& sim, std::vector<bool> const& keep) {
+    auto const& b = sim.bodies();
+    std::vector<std::size_t> index;  // subset position -> body
+    for (std::size_t i = 0; i < sim.size(); ++i)
+      if (keep[i]) index.push_back(i);
+    std::size_t const n = index.size();
+    std::vector<std::vector<point_type>> world(n);
+    std::vector<S> radius(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      auto const& shape = sim.shape_of(index[k]);
+      world[k].resize(shape.size());
+      shape.to_world(b.x[index[k]], b.theta[index[k]], world[k].begin());
+      radius[k] = shape.radius();
+    }
+    std::vector<std::pair<std::size_t, std::size_t>> pairs;
+    for (std::size_t k = 0; k < n; ++k)
+      for (std::size_t l = k + 1; l < n; ++l)
+        if ((b.x[index[k]] - b.x[index[l]]).squaredNorm() < (radius[k] + radius[l]) * (radius[k] + radius[l]))
+          pairs.emplace_back(k, l);
+    auto const contour =
+        boundary::compute_external_contour<S>([&](std::size_t k) -> std::vector<point_type> const& { return world[k]; },
+                                              n, pairs);
+    strain_gauge g;
+    g.m_area = contour.area;
+    g.m_x = b.x;
+    g.m_theta = b.theta;
+    for (auto const& s : contour.segments) {
+      std::size_t const i = index[s.owner];
+      g.m_vectors.push_back(s.to - s.from);
+      g.m_branch.push_back(point_type((s.from + s.to) / 2 - b.x[i]));
+      g.m_owner.push_back(i);
+    }
+    return g;
+  }
+
   S m_area{};
   std::vector<point_type> m_x;
   std::vector<S> m_theta;

@@ -104,6 +104,8 @@ class campaign {
                           p.relaxation.max_stress_error})
       h.add(x);
     h.add(int(p.material.friction));
+    // Added after stores existed: it enters only when set, so the fingerprints of the default law are unchanged.
+    if (p.material.bound_total_force) h.text("bound_total_force");
     h.add(int(p.damping));
     h.add(int(p.shape));
     h.add(p.relax_last_stage_only);

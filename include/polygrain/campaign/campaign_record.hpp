@@ -60,6 +60,8 @@ class campaign_record {
     return v == "1";
   }
   std::string const& text(std::string const& key) const { return value(key); }
+  /// Whether the record holds `key` (a value added in a later version is read only where present).
+  bool has(std::string const& key) const { return m_values.count(key) != 0; }
 
   std::string const& fingerprint() const noexcept { return m_fingerprint; }
   std::string const& task() const noexcept { return m_task; }

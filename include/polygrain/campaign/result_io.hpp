@@ -80,6 +80,9 @@ void write_probe_result(campaign_record& r, protocol::probe_result<S> const& x, 
   detail::put_strain(r, "elastic", x.elastic);
   detail::put_relaxation(r, "loaded_relaxation", x.loaded_relaxation);
   detail::put_relaxation(r, "unloaded_relaxation", x.unloaded_relaxation);
+  detail::put_strain(r, "interior_total", x.interior_total);
+  detail::put_strain(r, "interior_plastic", x.interior_plastic);
+  r.count("contour_changes", x.contour_changes);
   r.count("steps", x.steps).text("failure", failure.empty() ? "-" : failure);
 }
 
@@ -106,6 +109,12 @@ protocol::probe_result<S> read_probe_result(campaign_record const& r) {
   x.loaded_relaxation = detail::get_relaxation<S>(r, "loaded_relaxation");
   x.unloaded_relaxation = detail::get_relaxation<S>(r, "unloaded_relaxation");
   x.steps = r.count("steps");
+  // Recorded since the interior gauge and the contour's topology count exist; older stores leave them unknown.
+  if (r.has("interior_total.de")) {
+    x.interior_total = detail::get_strain<S>(r, "interior_total");
+    x.interior_plastic = detail::get_strain<S>(r, "interior_plastic");
+  }
+  x.contour_changes = r.has("contour_changes") ? r.count("contour_changes") : protocol::probe_result<S>::unknown_count;
   return x;
 }
 

@@ -47,7 +47,9 @@ paper_law<S> make_paper_law(paper_law_parameters<S> const& p) {
   detail::require_positive(where, "rho", p.rho);
   detail::require_positive(where, "ell", p.ell);
   detail::require_positive(where, "min_length_fraction", p.min_length_fraction);
-  return make_paper_law(p.kn, p.kt(), p.mu, p.gamma_n(), p.gamma_t(), p.min_length(), p.friction);
+  auto law = make_paper_law(p.kn, p.kt(), p.mu, p.gamma_n(), p.gamma_t(), p.min_length(), p.friction);
+  if (p.bound_total_force) law.template part<2>() = law.template part<2>().with_total_mu(p.mu);
+  return law;
 }
 
 /// The same law in Calvetti's no-slip mode (μ = +∞; docs/model.md §1.10): what a Calvetti probe runs on a clone.
@@ -55,6 +57,7 @@ paper_law<S> make_paper_law(paper_law_parameters<S> const& p) {
 template <class S>
 paper_law<S> make_no_slip(paper_law<S> law) {
   law.template part<1>() = law.template part<1>().with_mu(std::numeric_limits<S>::infinity());
+  law.template part<2>() = law.template part<2>().with_total_mu(std::numeric_limits<S>::infinity());
   return law;
 }
 

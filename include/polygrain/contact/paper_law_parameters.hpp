@@ -26,6 +26,9 @@ struct paper_law_parameters {
   /// The reading of Eq. (friction): the return mapping (default, docs/model.md erratum 14) or the literal Θ-gate, for
   /// checks (contact/cundall_strack.hpp).
   friction_reading friction = friction_reading::return_mapping;
+  /// Where the Coulomb bound acts: on the elastic forces only (false: the paper's |f_t^e| ≤ μ f_n^e, the default) or
+  /// also on the totals with the dashpots (true: |ft| ≤ μ·max(fn, 0), viscous_damping's total_mu), for checks.
+  bool bound_total_force = false;
 
   /// t_s = √(ρℓ²/kn): the inverse angular frequency of a mean polygon (mass ρℓ²) on a contact kn.
   S characteristic_time() const { return std::sqrt(rho * ell * ell / kn); }

@@ -12,6 +12,7 @@
 #include "polygrain/analysis/strain_gauge.hpp"
 #include "polygrain/analysis/strain_vector.hpp"
 #include "polygrain/contact/paper_law.hpp"
+#include "polygrain/core/error.hpp"
 #include "polygrain/protocol/follow_path.hpp"
 #include "polygrain/protocol/principal_stress.hpp"
 #include "polygrain/protocol/probe_result.hpp"
@@ -61,6 +62,17 @@ void start_probe(Sim& sim, reference_stress<S> const& ref) {
   sim.boundary().set_stress(ref.sigma1, ref.sigma3);
 }
 
+// The interior gauge of a probe (strain_gauge::interior_of): a diagnostic, so a contour of the interior polygons that
+// cannot be closed leaves its strains NaN instead of failing the probe.
+template <class S, class Sim>
+analysis::strain_gauge<S> interior_gauge(Sim const& sim) {
+  try {
+    return analysis::strain_gauge<S>::interior_of(sim);
+  } catch (numerical_error const&) {
+    return analysis::strain_gauge<S>{};
+  }
+}
+
 template <class S>
 stress_path<S> probe_path(reference_stress<S> const& from, stress_increment<S> const& d,
                           protocol_parameters<S> const& prm, bool back) {
@@ -85,6 +97,8 @@ probe_result<S> bardet_probe(Sim sim, reference_stress<S> const& ref, S theta_de
   r.dsigma = stress_increment<S>::from_direction(theta_degrees, magnitude);
   detail::start_probe(sim, ref);
   auto const gauge = analysis::strain_gauge<S>::of(sim);
+  auto const inner = detail::interior_gauge<S>(sim);
+  auto const changes0 = sim.boundary().topology_changes();
   S const dt = prm.time_step();
   auto const every = std::max<std::uint64_t>(1, std::uint64_t(std::llround((trace ? trace->interval : S(1)) *
                                                                            prm.t_s() / dt)));
@@ -104,6 +118,7 @@ probe_result<S> bardet_probe(Sim sim, reference_stress<S> const& ref, S theta_de
   ramp(false, 0);
   r.loaded_relaxation = relax(sim, dt, prm.t_s(), prm.relaxation);
   r.loaded = gauge.strain(sim);
+  r.interior_total = analysis::strain_vector<S>::from_tensor(inner.strain(sim));
   r.steps += r.loaded_relaxation.steps;
   record(1, {ref.sigma1 + r.dsigma.dsigma1, ref.sigma3 + r.dsigma.dsigma3}, r.steps);
   ramp(true, 2);
@@ -114,6 +129,8 @@ probe_result<S> bardet_probe(Sim sim, reference_stress<S> const& ref, S theta_de
   r.total = analysis::strain_vector<S>::from_tensor(r.loaded);
   r.plastic = analysis::strain_vector<S>::from_tensor(r.unloaded);
   r.elastic = analysis::strain_vector<S>::from_tensor(r.loaded - r.unloaded);
+  r.interior_plastic = analysis::strain_vector<S>::from_tensor(inner.strain(sim));
+  r.contour_changes = sim.boundary().topology_changes() - changes0;
   return r;
 }
 
@@ -130,12 +147,17 @@ probe_result<S> calvetti_probe(Sim sim, reference_stress<S> const& ref, S theta_
   sim.law() = no_slip(sim.law());
   detail::start_probe(sim, ref);
   auto const gauge = analysis::strain_gauge<S>::of(sim);
+  auto const inner = detail::interior_gauge<S>(sim);
+  auto const changes0 = sim.boundary().topology_changes();
   S const dt = prm.time_step();
   r.steps += follow_path(sim, detail::probe_path(ref, r.dsigma, prm, false), dt);
   r.loaded_relaxation = relax(sim, dt, prm.t_s(), prm.relaxation);
   r.loaded = gauge.strain(sim);
   r.steps += r.loaded_relaxation.steps;
   r.total = r.elastic = analysis::strain_vector<S>::from_tensor(r.loaded);
+  r.interior_total = analysis::strain_vector<S>::from_tensor(inner.strain(sim));
+  r.interior_plastic = {};
+  r.contour_changes = sim.boundary().topology_changes() - changes0;
   return r;
 }
 

@@ -4,6 +4,9 @@
 // relaxation converged (docs/model.md §1.10).
 #pragma once
 
+#include <cstdint>
+#include <limits>
+
 #include <Eigen/Core>
 
 #include "polygrain/analysis/probe_response.hpp"
@@ -32,6 +35,18 @@ struct probe_result {
   analysis::strain_vector<S> elastic;  ///< Bardet: dε − dε^p; Calvetti: dε^ns
   relaxation_result<S> loaded_relaxation, unloaded_relaxation;
   std::uint64_t steps = 0;
+  /// The same dε and dε^p (Calvetti: dε^ns) on the contour of the interior polygons, those that own no segment of
+  /// the reference's external contour (analysis::strain_gauge::interior_of): the bulk's share, without the layer
+  /// the stress is applied to. NaN when the sample has no interior polygons, or for a result read from a store
+  /// written before these were recorded.
+  analysis::strain_vector<S> interior_total{nan(), nan(), nan()}, interior_plastic{nan(), nan(), nan()};
+  /// Topology changes of the stress contour during the probe, both legs (boundary::stress_contour::
+  /// topology_changes()): a probe whose contour changed is flagged in outputs, since a polygon joining or leaving
+  /// the loaded contour moves where the stress acts. unknown_count for a result read from an older store.
+  static constexpr std::uint64_t unknown_count = ~std::uint64_t(0);
+  std::uint64_t contour_changes = 0;
+
+  static constexpr S nan() { return std::numeric_limits<S>::quiet_NaN(); }
 
   /// Every relaxation of the probe converged (a probe that hit a cap is flagged in outputs, not dropped).
   bool converged() const {

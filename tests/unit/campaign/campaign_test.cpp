@@ -19,6 +19,7 @@
 #include "polygrain/campaign/campaign.hpp"
 #include "polygrain/campaign/campaign_results.hpp"
 #include "polygrain/campaign/campaign_status.hpp"
+#include "polygrain/campaign/result_io.hpp"
 #include "polygrain/campaign/run_campaign.hpp"
 #include "polygrain/geometry/sample.hpp"
 #include "polygrain/geometry/voronoi_tessellation.hpp"
@@ -126,6 +127,45 @@ TEST_CASE("campaign_record keeps every number's bits and rejects damaged or fore
   rejects("hello\n", "not a campaign record");
   rejects(text, "foreign", "fedcba9876543210");
   rejects(text, "answers task 'probe s 1'", "0123456789abcdef", "probe s 2");
+}
+
+TEST_CASE("a probe result round-trips through its record, and one from an older store reads its new values as unknown",
+          "[campaign]") {
+  protocol::probe_result<double> x;
+  x.theta = 30;
+  x.dsigma = protocol::stress_increment<double>::from_direction(30.0, 1e3);
+  x.total = {1e-6, 2e-6, 3e-9};
+  x.plastic = {1e-7, 2e-7, 0};
+  x.interior_total = {0.9e-6, 1.8e-6, 1e-9};
+  x.interior_plastic = {0.8e-7, 1.6e-7, -1e-10};
+  x.contour_changes = 3;
+  x.steps = 1234;
+  pc::campaign_record r("0123456789abcdef", "probe s 1");
+  pc::write_probe_result(r, x);
+  auto const back = pc::read_probe_result<double>(pc::campaign_record::parse(r.str(), "p", "0123456789abcdef", "probe s 1"));
+  CHECK(back.interior_total.de == x.interior_total.de);
+  CHECK(back.interior_plastic.d12 == x.interior_plastic.d12);
+  CHECK(back.contour_changes == 3);
+  CHECK(back.steps == 1234);
+  // The same record without the values added later (a store written before them) is read, with them unknown.
+  std::string old;
+  std::istringstream lines(r.str());
+  for (std::string line; std::getline(lines, line);)
+    if (line.rfind("interior_", 0) != 0 && line.rfind("contour_changes", 0) != 0 && line.rfind("checksum", 0) != 0)
+      old += line + "\n";
+  pc::campaign_record o("0123456789abcdef", "probe s 1");
+  std::istringstream keep(old);
+  std::string line;
+  for (int k = 0; k < 3; ++k) std::getline(keep, line);  // magic, campaign, task
+  while (std::getline(keep, line)) {
+    auto const sp = line.find(' ');
+    o.text(line.substr(0, sp), line.substr(sp + 1));
+  }
+  auto const older = pc::read_probe_result<double>(pc::campaign_record::parse(o.str(), "o", "0123456789abcdef", "probe s 1"));
+  CHECK(older.total.de == x.total.de);
+  CHECK(std::isnan(older.interior_total.de));
+  CHECK(std::isnan(older.interior_plastic.dgamma));
+  CHECK(older.contour_changes == protocol::probe_result<double>::unknown_count);
 }
 
 TEST_CASE("task_slice parses K/N and splits the task list into disjoint, complete slices", "[campaign]") {

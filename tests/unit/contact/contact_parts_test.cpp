@@ -9,6 +9,7 @@
 #include "polygrain/contact/contact_law_part.hpp"
 #include "polygrain/contact/cundall_strack.hpp"
 #include "polygrain/contact/overlap_area_normal.hpp"
+#include "polygrain/contact/paper_law.hpp"
 #include "polygrain/contact/viscous_damping.hpp"
 #include "polygrain/core/error.hpp"
 
@@ -230,4 +231,43 @@ TEST_CASE("contact: viscous_damping is γn·m·v_n and γt·m·v_t, outside the 
   CHECK(f.sliding);
   CHECK_THROWS_WITH(pc::viscous_damping<double>(-1.0, 0.0), Contains("gamma_n") && Contains("-1"));
   CHECK_THROWS_WITH(pc::viscous_damping<double>(0.0, std::nan("")), Contains("gamma_t") && Contains("nan"));
+}
+
+TEST_CASE("contact: viscous_damping's bound on the total forces clips |ft| to mu max(fn, 0) and flags sliding",
+          "[contact]") {
+  pc::empty_history none;
+  auto run = [&](pc::viscous_damping<double> const& d, double vn, double vt) {
+    pc::contact_force<double> f;
+    f.fn = f.fn_elastic = 40.0;
+    f.ft = f.ft_elastic = 9.0;
+    d.contribute(geom(1.0, 1.0), kin(vn, vt, 0.25), none, 0.01, f);
+    return f;
+  };
+  pc::viscous_damping<double> const off(3.0, 2.0), on(3.0, 2.0, 0.25);
+  CHECK(off.total_mu() == std::numeric_limits<double>::infinity());
+  // Within the bound: the same bits as without it.
+  auto const a = run(on, 0.4, 1.0), b = run(off, 0.4, 1.0);
+  CHECK(a.ft == b.ft);
+  CHECK(a.fn == b.fn);
+  CHECK_FALSE(a.sliding);
+  // Beyond it: ft = 9 + 2·0.25·10 = 14 > 0.25·(40 + 3·0.25·0.4) = 10.075 → clipped, sliding; elastic parts untouched.
+  auto const c = run(on, 0.4, 10.0);
+  CHECK(c.ft == Approx(0.25 * (40.0 + 3.0 * 0.25 * 0.4)).epsilon(1e-15));
+  CHECK(c.sliding);
+  CHECK(c.ft_elastic == 9.0);
+  CHECK(c.fn_elastic == 40.0);
+  CHECK(run(on, 0.4, -60.0).ft == Approx(-0.25 * (40.0 + 3.0 * 0.25 * 0.4)).epsilon(1e-15));
+  // A separating contact whose total fn is negative holds no tangential force.
+  CHECK(run(on, -100.0, 1.0).ft == 0.0);
+  CHECK_FALSE(run(off, 0.4, 10.0).sliding);
+  CHECK_THROWS_WITH(pc::viscous_damping<double>(1.0, 1.0, -0.1), Contains("total_mu") && Contains("-0.1"));
+  CHECK_THROWS_WITH(pc::viscous_damping<double>(1.0, 1.0, std::nan("")), Contains("total_mu") && Contains("nan"));
+  CHECK(on.with_scalar<float>().total_mu() == 0.25f);
+  // paper_law_parameters::bound_total_force reaches the dampers with the law's μ, and a no-slip clone drops it.
+  pc::paper_law_parameters<double> p;
+  CHECK(pc::make_paper_law(p).template part<2>().total_mu() == std::numeric_limits<double>::infinity());
+  p.bound_total_force = true;
+  auto const law = pc::make_paper_law(p);
+  CHECK(law.template part<2>().total_mu() == p.mu);
+  CHECK(pc::make_no_slip(law).template part<2>().total_mu() == std::numeric_limits<double>::infinity());
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Probes as pure functions: a probe on a clone equals the same probe on a state restored from a checkpoint
 // (bitwise), run_probes gives the same bits for 1 and 2 threads, and bad parameters are rejected.
+#include <cmath>
 #include <cstring>
 #include <sstream>
 #include <vector>
@@ -64,6 +65,26 @@ TEST_CASE("probe: a probe on a clone and on the restored checkpoint give the sam
   std::stringstream again;
   reference.save(again);
   CHECK(again.str() == checkpoint.str());
+}
+
+TEST_CASE("probe: the interior gauge's strains and the contour's topology changes are recorded", "[protocol]") {
+  auto const prm = tiny_params();
+  auto const reference = tiny_reference(prm);
+  protocol::reference_stress<double> const ref{192e3, 128e3};
+  auto const a = protocol::bardet_probe(reference, ref, 60.0, 1e3, prm);
+  // A 4×4 sample has interior polygons: their gauge reads a finite strain of the same order as the contour's.
+  REQUIRE(polygrain::analysis::strain_gauge<double>::interior_of(reference).valid());
+  CHECK(std::isfinite(a.interior_total.de));
+  CHECK(std::isfinite(a.interior_plastic.dgamma));
+  CHECK(a.interior_total.magnitude() > 0.1 * a.total.magnitude());
+  CHECK(a.interior_total.magnitude() < 10 * a.total.magnitude());
+  CHECK(a.contour_changes != protocol::probe_result<double>::unknown_count);
+  auto const b = protocol::bardet_probe(reference, ref, 60.0, 1e3, prm);
+  CHECK(std::memcmp(&a.interior_plastic, &b.interior_plastic, sizeof a.interior_plastic) == 0);
+  CHECK(a.contour_changes == b.contour_changes);
+  auto const c = protocol::calvetti_probe(reference, ref, 60.0, 1e3, prm);
+  CHECK(std::isfinite(c.interior_total.de));
+  CHECK(c.interior_plastic.magnitude() == 0);
 }
 
 TEST_CASE("probe: run_probes gives the same bits with 1 and 2 threads, in direction order", "[protocol]") {
