@@ -166,6 +166,12 @@ static int run(int argc, char** argv) {
           .as(row_class::alternative, "beside hardening.n0: h from the probes with dq >= 0 only"),
   };
 
+  // A miss of h0 is a known one, measured and not explained by any candidate of the model (issue 15): the report
+  // says where, so that a reader does not take it for an undiagnosed failure of this run.
+  for (auto& c : list)
+    if (c.id == "hardening.h0" && c.result == examples::verdict::miss)
+      c = std::move(c).noting("cause not found: the model-level candidates and their measured effect on h are in "
+                              "docs/reproduction.md, 'The h0 gap'");
   double const N0_main = N0_of.count(preset.pressure) ? N0_of[preset.pressure] : nan_;
   std::ofstream js(opt.out / "summary.json");
   polygrain::io::json_writer j(js);

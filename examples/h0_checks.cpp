@@ -297,7 +297,7 @@ std::vector<cycle_row> contact_cycles(polygrain::contact::paper_law_parameters<d
   double const u_c = m.mu * fn / m.kt();
   for (auto const reading : {friction_reading::return_mapping, friction_reading::theta_gate})
     for (double preload : {0.0, 0.5, 0.9, 0.99, 0.999})
-      for (double amplitude : {1e-3, 1e-2, 1e-1, 1.0, 3.0}) {
+      for (double amplitude : {2e-3, 2e-2, 0.2, 2.0}) {  // no preload + amplitude lands exactly on the cap
         polygrain::contact::cundall_strack<double> const spring(m.kt(), m.mu, reading);
         polygrain::contact::cundall_strack<double>::history_type h{preload * u_c};
         polygrain::contact::contact_geometry<double> const g{};
@@ -311,7 +311,8 @@ std::vector<cycle_row> contact_cycles(polygrain::contact::paper_law_parameters<d
             f.fn = f.fn_elastic = fn;
             double const before = h.xi_t;
             spring.contribute(g, kin, h, 1.0, f);
-            travelled += std::abs(kin.vt - (h.xi_t - before));
+            double const slip = std::abs(kin.vt - (h.xi_t - before));
+            travelled += slip > 1e-12 * u_c ? slip : 0;  // below: the round-off of xi_t + v dt, not a slip
           }
         double const u = amplitude * u_c;
         out.push_back({reading, preload, amplitude, -(h.xi_t - x0) / u, travelled / u,

@@ -112,6 +112,11 @@ struct comparison {
     basis = std::move(why);
     return std::move(*this);
   }
+  /// The same row with a note for the report, e.g. where the cause of a known miss is measured (after the basis).
+  comparison noting(std::string note) && {
+    basis = basis.empty() ? std::move(note) : basis + "; " + note;
+    return std::move(*this);
+  }
   /// The row needs a state that must be an equilibrium: unchanged if `reached`, else no number of ours and the
   /// verdict NOT REACHED, with `why` in the basis.
   comparison needs_state(bool reached, std::string why) && {

@@ -16,20 +16,17 @@
 
 using v2 = polygrain::vec2<double>;
 
-TEST_CASE("strain_gauge: rigid motions of a whole sample", "[analysis]") {
-  auto const smp = polygrain::geometry::build_sample(polygrain::geometry::voronoi_tessellation<double>(5, 5, 1.0, 4));
-  polygrain::simulation<polygrain::contact::frictionless_law<double>, polygrain::integrate::velocity_verlet<double>> sim(
-      polygrain::engine::make_scene(smp.polygons, 1.0), polygrain::contact::make_frictionless_law(1.0, 0.0));
-  auto const gauge = polygrain::analysis::strain_gauge<double>::of(sim);
-  CHECK(gauge.area() == Approx(25.0).epsilon(1e-12));
-  CHECK(gauge.segments() >= 20);
+namespace {
+
+// Translates every body of `sim` by (0.3, −0.7) (the gauge must read 0), then turns the whole sample by φ about `c`
+// (it must read the exact-rotation Bagi strain (cos φ − 1)·I).
+template <class Sim>
+void check_rigid_motions(Sim& sim, polygrain::analysis::strain_gauge<double> const& gauge, double phi, v2 const& c) {
   auto& b = sim.bodies();
   for (std::size_t i = 0; i < sim.size(); ++i) b.x[i] += v2(0.3, -0.7);
   CHECK(gauge.strain(sim).cwiseAbs().maxCoeff() < 1e-14);
-  double const phi = 0.01;
-  v2 const c(2.5, 2.5);
   for (std::size_t i = 0; i < sim.size(); ++i) {
-    v2 const r = b.x[i] - v2(0.3, -0.7) - c;
+    v2 const r = b.x[i] - c;
     b.x[i] = c + v2(std::cos(phi) * r.x() - std::sin(phi) * r.y(), std::sin(phi) * r.x() + std::cos(phi) * r.y());
     b.theta[i] += phi;
   }
@@ -37,6 +34,18 @@ TEST_CASE("strain_gauge: rigid motions of a whole sample", "[analysis]") {
   CHECK(e(0, 0) == Approx(std::cos(phi) - 1).epsilon(1e-8));
   CHECK(e(1, 1) == Approx(std::cos(phi) - 1).epsilon(1e-8));
   CHECK(std::abs(e(0, 1)) < 1e-14);
+}
+
+}  // namespace
+
+TEST_CASE("strain_gauge: rigid motions of a whole sample", "[analysis]") {
+  auto const smp = polygrain::geometry::build_sample(polygrain::geometry::voronoi_tessellation<double>(5, 5, 1.0, 4));
+  polygrain::simulation<polygrain::contact::frictionless_law<double>, polygrain::integrate::velocity_verlet<double>> sim(
+      polygrain::engine::make_scene(smp.polygons, 1.0), polygrain::contact::make_frictionless_law(1.0, 0.0));
+  auto const gauge = polygrain::analysis::strain_gauge<double>::of(sim);
+  CHECK(gauge.area() == Approx(25.0).epsilon(1e-12));
+  CHECK(gauge.segments() >= 20);
+  check_rigid_motions(sim, gauge, 0.01, v2(2.5, 2.5));
 }
 
 TEST_CASE("strain_gauge: the interior gauge leaves out the contour's owners and measures the same rigid motions",
@@ -52,22 +61,9 @@ TEST_CASE("strain_gauge: the interior gauge leaves out the contour's owners and 
   for (std::size_t i : inner.owners())
     CHECK(std::find(outer.owners().begin(), outer.owners().end(), i) == outer.owners().end());
   CHECK(inner.area() > 0);
-  CHECK(inner.area() < outer.area() - 4.0);  // the outer ring of a 6×6 sample holds at least 4 of its 36 cells
-  // The same translation and rigid rotation read the same on both gauges (exact-rotation Bagi strain).
-  auto& b = sim.bodies();
-  for (std::size_t i = 0; i < sim.size(); ++i) b.x[i] += v2(0.3, -0.7);
-  CHECK(inner.strain(sim).cwiseAbs().maxCoeff() < 1e-14);
-  double const phi = 0.02;
-  v2 const c(3.3, 2.3);
-  for (std::size_t i = 0; i < sim.size(); ++i) {
-    v2 const r = b.x[i] - c;
-    b.x[i] = c + v2(std::cos(phi) * r.x() - std::sin(phi) * r.y(), std::sin(phi) * r.x() + std::cos(phi) * r.y());
-    b.theta[i] += phi;
-  }
-  auto const e = inner.strain(sim);
-  CHECK(e(0, 0) == Approx(std::cos(phi) - 1).epsilon(1e-8));
-  CHECK(e(1, 1) == Approx(std::cos(phi) - 1).epsilon(1e-8));
-  CHECK(std::abs(e(0, 1)) < 1e-14);
+  CHECK(inner.area() < 0.75 * outer.area());  // the outer ring holds about 20 of the 36 unit cells
+  // The same translation and rigid rotation read the same on the interior gauge (exact-rotation Bagi strain).
+  check_rigid_motions(sim, inner, 0.02, v2(3.3, 2.3));
 }
 
 TEST_CASE("strain_gauge: a sample without interior polygons has an empty interior gauge that reads NaN", "[analysis]") {
