@@ -87,11 +87,13 @@ variant const variants[] = {
     {"no_tangential_damping", "no tangential dashpot: gamma_t = 1e-9/t_s (alpha2 = 1e9)", false, false,
      [](auto& p) { p.material.alpha2 = 1e9; }},
     // γb·Δt must stay well below the velocity-Verlet damping limit 2: 1000/t_s needs Δt = 0.001 t_s (20x the cost).
-    {"gamma_b_1000", "alpha3 = t_b/t_s = 0.001 read as gamma_b = 1000/t_s (erratum 5), at dt = 0.001 t_s", false,
+    {"gamma_b_1000",
+     "alpha3 = t_b/t_s = 0.001 read as gamma_b = 1000/t_s (docs/model.md erratum 5), at dt = 0.001 t_s", false,
      false, [](auto& p) { p.gamma_b = 1000, p.dt = 0.001; }},
-    {"gamma_b_0.001", "alpha3 read as gamma_b = 0.001/t_s (erratum 5)", false, false, [](auto& p) { p.gamma_b = 1e-3; }},
-    {"per_segment", "boundary damping once per contour segment, the literal Eq. (fbound) (erratum 26)", false, true,
-     [](auto& p) { p.damping = polygrain::boundary::boundary_damping::per_segment; }},
+    {"gamma_b_0.001", "alpha3 read as gamma_b = 0.001/t_s (docs/model.md erratum 5)", false, false,
+     [](auto& p) { p.gamma_b = 1e-3; }},
+    {"per_segment", "boundary damping once per contour segment, the literal Eq. (fbound) (docs/model.md erratum 26)",
+     false, true, [](auto& p) { p.damping = polygrain::boundary::boundary_damping::per_segment; }},
     // With the sweep: the relaxation end point is the candidate for the amplitude dependence of h at θ = 270°.
     {"drift_1e-11", "relaxation end point 100x stricter: strain drift 1e-11 per window, unbalanced force 1e-7",
      true, false, [](auto& p) { p.relaxation.strain_drift = 1e-11, p.relaxation.unbalanced_force = 1e-7; }},

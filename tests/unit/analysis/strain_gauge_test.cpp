@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // strain_gauge: zero strain for a rigid translation of a whole sample, (cos Δφ − 1)·I for a rigid rotation (the
 // exact-rotation Bagi strain, docs/analysis.md), and the reference contour's area.
-// The interior gauge (interior_of): disjoint from the contour's owners, the same rigid-motion identities, empty without an interior.
+// The interior gauge (interior_of): disjoint from the contour's owners, the same rigid-motion identities, and
+// empty (NaN) on a sample without interior polygons.
 #include <algorithm>
 #include <cmath>
 

@@ -142,7 +142,8 @@ TEST_CASE("a probe result round-trips through its record, and one from an older 
   x.steps = 1234;
   pc::campaign_record r("0123456789abcdef", "probe s 1");
   pc::write_probe_result(r, x);
-  auto const back = pc::read_probe_result<double>(pc::campaign_record::parse(r.str(), "p", "0123456789abcdef", "probe s 1"));
+  auto const back =
+      pc::read_probe_result<double>(pc::campaign_record::parse(r.str(), "p", "0123456789abcdef", "probe s 1"));
   CHECK(back.interior_total.de == x.interior_total.de);
   CHECK(back.interior_plastic.d12 == x.interior_plastic.d12);
   CHECK(back.contour_changes == 3);
@@ -161,7 +162,8 @@ TEST_CASE("a probe result round-trips through its record, and one from an older 
     auto const sp = line.find(' ');
     o.text(line.substr(0, sp), line.substr(sp + 1));
   }
-  auto const older = pc::read_probe_result<double>(pc::campaign_record::parse(o.str(), "o", "0123456789abcdef", "probe s 1"));
+  auto const older =
+      pc::read_probe_result<double>(pc::campaign_record::parse(o.str(), "o", "0123456789abcdef", "probe s 1"));
   CHECK(older.total.de == x.total.de);
   CHECK(std::isnan(older.interior_total.de));
   CHECK(std::isnan(older.interior_plastic.dgamma));
