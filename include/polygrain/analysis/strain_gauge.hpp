@@ -43,7 +43,11 @@ class strain_gauge {
   /// "Strain gauges"). An empty gauge (valid() false; strain() NaN) when no polygon is interior, e.g. a 3×3 sample.
   template <class Sim>
   static strain_gauge interior_of(Sim const& sim) {
-    auto const outer = of(sim);
+    return interior_of(sim, of(sim));
+  }
+  /// The same, given the state's outer gauge `outer` = of(sim) (a probe has it already: no second contour pass).
+  template <class Sim>
+  static strain_gauge interior_of(Sim const& sim, strain_gauge const& outer) {
     std::vector<bool> keep(sim.size(), true);
     for (std::size_t i : outer.m_owner) keep[i] = false;
     if (std::none_of(keep.begin(), keep.end(), [](bool k) { return k; })) return strain_gauge{};

@@ -65,9 +65,9 @@ void start_probe(Sim& sim, reference_stress<S> const& ref) {
 // The interior gauge of a probe (strain_gauge::interior_of): a diagnostic, so a contour of the interior polygons that
 // cannot be closed leaves its strains NaN instead of failing the probe.
 template <class S, class Sim>
-analysis::strain_gauge<S> interior_gauge(Sim const& sim) {
+analysis::strain_gauge<S> interior_gauge(Sim const& sim, analysis::strain_gauge<S> const& outer) {
   try {
-    return analysis::strain_gauge<S>::interior_of(sim);
+    return analysis::strain_gauge<S>::interior_of(sim, outer);
   } catch (numerical_error const&) {
     return analysis::strain_gauge<S>{};
   }
@@ -97,7 +97,7 @@ probe_result<S> bardet_probe(Sim sim, reference_stress<S> const& ref, S theta_de
   r.dsigma = stress_increment<S>::from_direction(theta_degrees, magnitude);
   detail::start_probe(sim, ref);
   auto const gauge = analysis::strain_gauge<S>::of(sim);
-  auto const inner = detail::interior_gauge<S>(sim);
+  auto const inner = detail::interior_gauge(sim, gauge);
   auto const changes0 = sim.boundary().topology_changes();
   S const dt = prm.time_step();
   auto const every = std::max<std::uint64_t>(1, std::uint64_t(std::llround((trace ? trace->interval : S(1)) *
@@ -147,7 +147,7 @@ probe_result<S> calvetti_probe(Sim sim, reference_stress<S> const& ref, S theta_
   sim.law() = no_slip(sim.law());
   detail::start_probe(sim, ref);
   auto const gauge = analysis::strain_gauge<S>::of(sim);
-  auto const inner = detail::interior_gauge<S>(sim);
+  auto const inner = detail::interior_gauge(sim, gauge);
   auto const changes0 = sim.boundary().topology_changes();
   S const dt = prm.time_step();
   r.steps += follow_path(sim, detail::probe_path(ref, r.dsigma, prm, false), dt);
