@@ -74,7 +74,7 @@ class cundall_strack {
 
   /// Throws invalid_argument unless kt is finite and ≥ 0 and μ ≥ 0 (μ = +∞: the no-slip mode).
   cundall_strack(S kt, S mu, friction_reading reading = friction_reading::return_mapping)
-      : m_kt(detail::require_nonnegative("cundall_strack", "kt", kt)), m_mu(check_mu(mu)), m_reading(reading) {}
+      : m_kt(detail::require_nonnegative("cundall_strack", "kt", kt)), m_mu(detail::require_friction_coefficient("cundall_strack", "mu", mu, "the no-slip mode")), m_reading(reading) {}
 
   S kt() const noexcept { return m_kt; }
   S mu() const noexcept { return m_mu; }
@@ -118,13 +118,6 @@ class cundall_strack {
   }
 
  private:
-  static S check_mu(S mu) {
-    if (!(mu >= S(0)))  // also rejects NaN
-      throw invalid_argument(
-          polygrain::detail::concat("cundall_strack: mu must be >= 0 (or +inf for the no-slip mode), got ", mu));
-    return mu;
-  }
-
   S m_kt;
   S m_mu;
   friction_reading m_reading;

@@ -13,8 +13,6 @@
 #include "polygrain/contact/contact_rates.hpp"
 #include "polygrain/contact/detail/validate.hpp"
 #include "polygrain/contact/empty_history.hpp"
-#include "polygrain/core/error.hpp"
-#include "polygrain/detail/format.hpp"
 
 namespace polygrain::contact {
 
@@ -34,11 +32,11 @@ class viscous_damping {
   using scalar_type = S;
   using history_type = empty_history;
 
-  /// Throws invalid_argument unless both rates are finite and ≥ 0.
+  /// Throws invalid_argument unless both rates are finite and ≥ 0 and total_mu ≥ 0 (+∞ allowed).
   viscous_damping(S gamma_n, S gamma_t, S total_mu = std::numeric_limits<S>::infinity())
       : m_gamma_n(detail::require_nonnegative("viscous_damping", "gamma_n", gamma_n)),
         m_gamma_t(detail::require_nonnegative("viscous_damping", "gamma_t", gamma_t)),
-        m_total_mu(check_total_mu(total_mu)) {}
+        m_total_mu(detail::require_friction_coefficient("viscous_damping", "total_mu", total_mu, "no bound")) {}
 
   S gamma_n() const noexcept { return m_gamma_n; }
   S gamma_t() const noexcept { return m_gamma_t; }
@@ -69,13 +67,6 @@ class viscous_damping {
   }
 
  private:
-  static S check_total_mu(S mu) {
-    if (!(mu >= S(0)))  // also rejects NaN
-      throw invalid_argument(
-          polygrain::detail::concat("viscous_damping: total_mu must be >= 0 (or +inf for no bound), got ", mu));
-    return mu;
-  }
-
   S m_gamma_n;
   S m_gamma_t;
   S m_total_mu;

@@ -26,4 +26,13 @@ S require_positive(char const* where, char const* name, S value) {
   return value;
 }
 
+/// A Coulomb coefficient: ≥ 0, and +∞ allowed, which means `infinity_means` (e.g. "the no-slip mode").
+template <class S>
+S require_friction_coefficient(char const* where, char const* name, S value, char const* infinity_means) {
+  if (!(value >= S(0)))  // also rejects NaN
+    throw invalid_argument(polygrain::detail::concat(where, ": ", name, " must be >= 0 (or +inf for ", infinity_means,
+                                                     "), got ", value));
+  return value;
+}
+
 }  // namespace polygrain::contact::detail
